@@ -1,8 +1,5 @@
 #include "estimate/load_grid.hpp"
 
-#include <fmt/format.h>
-
-#include "datasets/error.hpp"
 #include "estimate/ship_estimates.hpp"
 
 namespace windcoef {
@@ -31,15 +28,10 @@ LoadGridResult load_grid(const WindCoefficientMethod& method, const ShipTable& s
   result.options = options;
   result.notes = method.method_notes();
   for (const Ship& ship : ships.ships) {
-    std::string missing = method.missing_inputs(ships, ship);
-    if (missing.empty()) missing = describe_absent(absent_inputs(ship, kLoadGeometry, {}));
-    if (!missing.empty()) {
-      result.skipped.push_back(
-          fmt::format("ship '{}' skipped by {}: {}", ship.id, method.name(), missing));
-      continue;
-    }
-    const auto evaluator = method.bind(ships, ship);
-    for (std::string& w : method.ship_warnings(ships, ship)) result.notes.push_back(std::move(w));
+    const auto evaluator =
+        bind_or_skip(method, ships, ship, describe_absent(absent_inputs(ship, kLoadGeometry, {})),
+                     result.skipped, result.notes);
+    if (!evaluator) continue;
     const ShipGeometry g = load_geometry(ships, ship);
     ShipLoadGrid s;
     s.ship_id = ship.id;
@@ -56,14 +48,8 @@ LoadGridResult load_grid(const WindCoefficientMethod& method, const ShipTable& s
     }
     result.ships.push_back(std::move(s));
   }
-  if (result.ships.empty()) {
-    throw InputError(SourceLocation{ships.path, 0, 0, {}},
-                     fmt::format("no ship has the inputs of method '{}' ({})", method.name(),
-                                 result.skipped.empty() ? "no ships" : result.skipped.front()));
-  }
-  if (std::string note = duplicate_zero_note(options.psi_deg); !note.empty()) {
-    result.notes.push_back(std::move(note));
-  }
+  finish_ship_run(method, ships, result.ships.size(), result.skipped, options.psi_deg,
+                  result.notes);
   return result;
 }
 

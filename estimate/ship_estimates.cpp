@@ -9,12 +9,46 @@
 
 namespace windcoef {
 
+namespace {
+
+// The note for a grid holding both 0 and 360 degrees; empty otherwise.
 std::string duplicate_zero_note(const std::vector<double>& psi_deg) {
   const bool zero = std::find(psi_deg.begin(), psi_deg.end(), 0.0) != psi_deg.end();
   const bool full = std::find(psi_deg.begin(), psi_deg.end(), 360.0) != psi_deg.end();
   if (!zero || !full) return {};
   return "psi 360 is the same angle as psi 0: both rows are written so that the curve closes; "
          "count only one of them";
+}
+
+}  // namespace
+
+std::unique_ptr<ShipCoefficients> bind_or_skip(const WindCoefficientMethod& method,
+                                               const ShipTable& ships, const Ship& ship,
+                                               const std::string& other_missing,
+                                               std::vector<std::string>& skipped,
+                                               std::vector<std::string>& notes) {
+  std::string missing = method.missing_inputs(ships, ship);
+  if (missing.empty()) missing = other_missing;
+  if (!missing.empty()) {
+    skipped.push_back(fmt::format("ship '{}' skipped by {}: {}", ship.id, method.name(), missing));
+    return nullptr;
+  }
+  auto bound = method.bind(ships, ship);
+  for (std::string& w : method.ship_warnings(ships, ship)) notes.push_back(std::move(w));
+  return bound;
+}
+
+void finish_ship_run(const WindCoefficientMethod& method, const ShipTable& ships,
+                     std::size_t served, const std::vector<std::string>& skipped,
+                     const std::vector<double>& psi_deg, std::vector<std::string>& notes) {
+  if (served == 0) {
+    throw InputError(SourceLocation{ships.path, 0, 0, {}},
+                     fmt::format("no ship has the inputs of method '{}' ({})", method.name(),
+                                 skipped.empty() ? "no ships" : skipped.front()));
+  }
+  if (std::string note = duplicate_zero_note(psi_deg); !note.empty()) {
+    notes.push_back(std::move(note));
+  }
 }
 
 EstimateResult estimate_ships(const WindCoefficientMethod& method, const ShipTable& ships,
@@ -25,13 +59,8 @@ EstimateResult estimate_ships(const WindCoefficientMethod& method, const ShipTab
   result.psi_deg = options.psi_deg;
   result.notes = method.method_notes();
   for (const Ship& ship : ships.ships) {
-    if (const std::string missing = method.missing_inputs(ships, ship); !missing.empty()) {
-      result.skipped.push_back(
-          fmt::format("ship '{}' skipped by {}: {}", ship.id, method.name(), missing));
-      continue;
-    }
-    const auto evaluator = method.bind(ships, ship);
-    for (std::string& w : method.ship_warnings(ships, ship)) result.notes.push_back(std::move(w));
+    const auto evaluator = bind_or_skip(method, ships, ship, {}, result.skipped, result.notes);
+    if (!evaluator) continue;
     ShipEstimate e;
     e.ship_id = ship.id;
     e.coefficients = evaluator->at(std::span<const double>(options.psi_deg));
@@ -40,14 +69,8 @@ EstimateResult estimate_ships(const WindCoefficientMethod& method, const ShipTab
     }
     result.ships.push_back(std::move(e));
   }
-  if (result.ships.empty()) {
-    throw InputError(SourceLocation{ships.path, 0, 0, {}},
-                     fmt::format("no ship has the inputs of method '{}' ({})", method.name(),
-                                 result.skipped.empty() ? "no ships" : result.skipped.front()));
-  }
-  if (std::string note = duplicate_zero_note(options.psi_deg); !note.empty()) {
-    result.notes.push_back(std::move(note));
-  }
+  finish_ship_run(method, ships, result.ships.size(), result.skipped, options.psi_deg,
+                  result.notes);
   return result;
 }
 

@@ -9,6 +9,8 @@
 // a curve closes; a note says so (whoever reads the curves back must not count both).
 #pragma once
 
+#include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,7 +45,21 @@ struct EstimateResult {
 EstimateResult estimate_ships(const WindCoefficientMethod& method, const ShipTable& ships,
                               const EstimateOptions& options);
 
-// The note for a grid holding both 0 and 360 degrees; empty otherwise.
-std::string duplicate_zero_note(const std::vector<double>& psi_deg);
+// The parts of a run of a method over every ship of a table, shared by `estimate` and `loads`.
+//
+// The ship bound to the method, or nullptr when the method cannot serve it: `missing` (the
+// method's missing inputs, or when empty `other_missing`, what else the caller needs) becomes a
+// line of `skipped`. The method's warnings about the ship go to `notes`.
+std::unique_ptr<ShipCoefficients> bind_or_skip(const WindCoefficientMethod& method,
+                                               const ShipTable& ships, const Ship& ship,
+                                               const std::string& other_missing,
+                                               std::vector<std::string>& skipped,
+                                               std::vector<std::string>& notes);
+
+// The end of the run: InputError when no ship was served (`served` is 0, the first skip named),
+// else the note for a grid holding both 0 and 360 degrees appended to `notes`.
+void finish_ship_run(const WindCoefficientMethod& method, const ShipTable& ships,
+                     std::size_t served, const std::vector<std::string>& skipped,
+                     const std::vector<double>& psi_deg, std::vector<std::string>& notes);
 
 }  // namespace windcoef
