@@ -11,19 +11,6 @@
 
 namespace windcoef::roll {
 
-ApparentWind apparent_wind(double true_speed, double true_from_deg, double ship_speed,
-                           double heading_deg) {
-  const SinCos mu = sin_cos_deg(true_from_deg);
-  const SinCos psi = sin_cos_deg(heading_deg);
-  const double east = -true_speed * mu.sin - ship_speed * psi.sin;
-  const double north = -true_speed * mu.cos - ship_speed * psi.cos;
-  ApparentWind w;
-  w.speed = std::hypot(east, north);
-  const double from = w.speed > 0.0 ? std::atan2(-east, -north) * kRadToDeg : heading_deg;
-  w.angle_deg = wrap_360(from - heading_deg);
-  return w;
-}
-
 std::vector<double> voyage_speed_grid(double lo, double hi, double step) {
   if (!(step > 0.0) || !std::isfinite(step)) {
     throw InputError(fmt::format("the speed step must be > 0 m/s, got {}", step));
@@ -141,7 +128,8 @@ VoyageResult evaluate_voyage(const RollRaoModel& m, const ResponseDamping& d,
     row.rate_sigma_deg_s = v.rate_sigma_deg_s;
     row.Tz = v.Tz;
     if (r.wind_speed) {
-      row.wind = apparent_wind(*r.wind_speed, *r.wind_from_deg, r.speed, r.heading_deg);
+      row.wind = apparent_wind(TrueWind{*r.wind_speed, *r.wind_from_deg},
+                               ship_motion(r.speed, r.heading_deg));
       if (heel) {
         ho.wind_speed = row.wind->speed;
         ho.psi_deg = {row.wind->angle_deg};

@@ -16,18 +16,16 @@
 // (wind_heel.hpp, small-angle or GZ, about the half-draught lateral-resistance axis) from the
 // apparent wind, reported separately.
 //
-// Apparent wind: the wind-load estimator has no apparent-wind function yet, so the relative
-// wind is formed here: true wind U_T from mu (coming from, clockwise from north) and the ship's
-// velocity V along the heading psi, in (east, north) components
-//   air velocity relative to the ship  a = -U_T (sin mu, cos mu) - V (sin psi, cos psi),
-//   apparent speed |a|, coming from atan2(-a_east, -a_north), relative angle off the bow =
-//   that minus psi (0..360, 0 head wind, 90 from starboard: the coefficients' psi, SPEC 1).
+// Apparent wind: the relative wind of estimate/apparent_wind.hpp from the true wind (speed, the
+// direction it comes from) and the ship's velocity along the heading; its angle off the bow is the
+// coefficients' psi (0 head wind, 90 from starboard).
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "estimate/apparent_wind.hpp"
 #include "roll/roll_rao.hpp"
 #include "roll/roll_variance_table.hpp"
 #include "roll/voyage_conditions.hpp"
@@ -35,13 +33,6 @@
 #include "tables/coefficient_table.hpp"
 
 namespace windcoef::roll {
-
-struct ApparentWind {
-  double speed = 0.0;      // m/s
-  double angle_deg = 0.0;  // off the bow, 0..360
-};
-ApparentWind apparent_wind(double true_speed, double true_from_deg, double ship_speed,
-                           double heading_deg);
 
 struct VoyageOptions {
   enum class Linearisation { kFixedAmplitude, kStochastic };

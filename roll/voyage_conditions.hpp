@@ -24,9 +24,9 @@
 #include <string>
 #include <vector>
 
-namespace windcoef::roll {
+#include "estimate/apparent_wind.hpp"  // kKnot
 
-inline constexpr double kKnot = 1852.0 / 3600.0;  // m/s
+namespace windcoef::roll {
 
 struct VoyageCondition {
   std::size_t line = 0;

@@ -31,24 +31,24 @@ class TempFile {
   std::string path_;
 };
 
-TEST(ApparentWind, VectorSumOfTrueWindAndShipVelocity) {
+TEST(VoyageApparentWind, VectorSumOfTrueWindAndShipVelocity) {
   // Calm: the ship's own speed from ahead.
-  ApparentWind a = apparent_wind(0.0, 0.0, 10.0, 30.0);
+  ApparentWind a = apparent_wind(TrueWind{0.0, 0.0}, ship_motion(10.0, 30.0));
   EXPECT_NEAR(a.speed, 10.0, 1e-12);
   EXPECT_NEAR(std::remainder(a.angle_deg, 360.0), 0.0, 1e-9);
   // 10 m/s from the east, ship north at 10 m/s: air moves west and south relative to the ship,
   // i.e. comes from the north-east, 45 deg off the bow to starboard, at 10 sqrt 2.
-  a = apparent_wind(10.0, 90.0, 10.0, 0.0);
+  a = apparent_wind(TrueWind{10.0, 90.0}, ship_motion(10.0, 0.0));
   EXPECT_NEAR(a.speed, 10.0 * std::sqrt(2.0), 1e-12);
   EXPECT_NEAR(a.angle_deg, 45.0, 1e-9);
   // From port (west) onto a ship heading north: 315 deg off the bow.
-  a = apparent_wind(10.0, 270.0, 10.0, 0.0);
+  a = apparent_wind(TrueWind{10.0, 270.0}, ship_motion(10.0, 0.0));
   EXPECT_NEAR(a.angle_deg, 315.0, 1e-9);
   // Following wind at the ship's speed: no apparent wind.
-  a = apparent_wind(8.0, 180.0, 8.0, 0.0);
+  a = apparent_wind(TrueWind{8.0, 180.0}, ship_motion(8.0, 0.0));
   EXPECT_NEAR(a.speed, 0.0, 1e-12);
   // Beam wind on a stopped ship.
-  a = apparent_wind(12.0, 200.0, 0.0, 110.0);
+  a = apparent_wind(TrueWind{12.0, 200.0}, ship_motion(0.0, 110.0));
   EXPECT_NEAR(a.speed, 12.0, 1e-12);
   EXPECT_NEAR(a.angle_deg, 90.0, 1e-9);
 }
@@ -194,7 +194,7 @@ TEST(Voyage, FastPathAgreesWithTheDirectVarianceAndHeelUsesTheApparentWind) {
     const double direct = roll_variance(rao.table, vo).sigma_deg;
     EXPECT_NEAR(v.rows[i].sigma_deg, direct, 0.01 * direct) << i;
     // Heel: the table's heel at the apparent wind of that row.
-    const ApparentWind w = apparent_wind(12.0, 180.0, c.rows[i].speed, 80.0);
+    const ApparentWind w = apparent_wind(TrueWind{12.0, 180.0}, ship_motion(c.rows[i].speed, 80.0));
     HeelOptions ho;
     ho.wind_speed = w.speed;
     ho.psi_deg = {w.angle_deg};
