@@ -2,9 +2,12 @@
 // once the RAO tables of the speeds are built (roll/voyage.hpp, roll/roll_variance_table.hpp).
 // The ship is the bundled example car carrier with Ikeda damping at 5 degrees and the command's
 // default frequency and direction grids; the conditions are pseudo-random (fixed seed) over
-// H 0.5..6 m, T 5..14 s, all directions and 6..10 m/s.
+// H 0.5..6 m, T 5..14 s, all directions and 6..10 m/s. The stochastic linearisation from tables
+// (StochasticVoyageEstimator) is timed the same way once the cells the conditions need exist; the
+// time to build those cells is reported beside it.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <memory>
 #include <random>
 #include <vector>
@@ -82,5 +85,50 @@ void BM_VoyageTables(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_VoyageTables)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// The stochastic linearisation from tables: every condition has its own linearisation
+// amplitude. The first pass over the 4096 conditions builds the cells (timed once, reported as
+// first_pass_s and cells); the benchmark then times conditions with the cells present.
+struct StochasticFixture {
+  ResponseDamping damping;
+  std::unique_ptr<StochasticVoyageEstimator> estimator;
+  double build_s = 0.0, lookups_per_row = 0.0;
+};
+
+const StochasticFixture& stochastic_fixture() {
+  static const StochasticFixture f = [] {
+    const Fixture& base = fixture();
+    StochasticFixture x;
+    x.damping.kind = ResponseDamping::Kind::kIkeda;
+    x.estimator = std::make_unique<StochasticVoyageEstimator>(
+        *base.model, x.damping, omega_grid(), grid(0.0, 180.0, 15.0), 6.0, 10.0, 0.5);
+    const auto start = std::chrono::steady_clock::now();
+    double lookups = 0.0;
+    for (const Fixture::Sea& s : base.seas) {
+      lookups += x.estimator->estimate(s.H, s.T, s.theta, s.V).lookups;
+    }
+    x.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    x.lookups_per_row = lookups / static_cast<double>(base.seas.size());
+    return x;
+  }();
+  return f;
+}
+
+void BM_StochasticVoyageConditions(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const StochasticFixture& x = stochastic_fixture();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Fixture::Sea& s = f.seas[i++ % f.seas.size()];
+    benchmark::DoNotOptimize(x.estimator->estimate(s.H, s.T, s.theta, s.V).variance.sigma_deg);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  state.counters["first_pass_s"] = x.build_s;
+  state.counters["cells"] = static_cast<double>(x.estimator->built_cells());
+  state.counters["dropped"] = static_cast<double>(x.estimator->dropped_cells());
+  state.counters["amplitudes"] = static_cast<double>(x.estimator->built_amplitudes().size());
+  state.counters["lookups_per_row"] = x.lookups_per_row;
+}
+BENCHMARK(BM_StochasticVoyageConditions)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -146,6 +146,7 @@ double amplitude_or_default(const std::optional<double>& phi_a, const ResponseDa
 struct AmplitudeCli {
   std::optional<double> phi_a;
   bool stochastic = false;
+  bool stochastic_exact = false;  // voyages: iterate every row instead of the amplitude tables
 };
 
 void add_amplitude_options(CLI::App* cmd, AmplitudeCli& a) {
@@ -153,6 +154,16 @@ void add_amplitude_options(CLI::App* cmd, AmplitudeCli& a) {
   auto* st =
       cmd->add_flag("--stochastic", a.stochastic, "stochastic linearisation per sea state (slow)");
   phi->excludes(st);
+}
+
+// Voyages: the stochastic linearisation iterated for every row instead of interpolated between
+// the amplitude tables (StochasticVoyageEstimator); implies --stochastic.
+void add_stochastic_exact_flag(CLI::App* cmd, AmplitudeCli& a) {
+  auto* exact = cmd->add_flag(
+      "--stochastic-exact", a.stochastic_exact,
+      "stochastic linearisation iterated exactly for every row (slow) instead of interpolated "
+      "between RAO tables at 42 amplitudes (about 5e-4 relative)");
+  if (auto* phi = cmd->get_option_no_throw("--phi-a")) exact->excludes(phi);
 }
 
 // ---- roll spectrum -------------------------------------------------------------------------
@@ -365,8 +376,10 @@ VoyageOptions voyage_options(const AmplitudeCli& a, const Grids& g, double speed
                              const HeelInputs& heel, double rho_air,
                              const ResponseDamping& damping) {
   VoyageOptions o;
-  if (a.stochastic) {
+  if (a.stochastic || a.stochastic_exact) {
     o.linearisation = VoyageOptions::Linearisation::kStochastic;
+    o.stochastic_exact = a.stochastic_exact;
+    o.progress = [](std::string_view line) { fmt::print(stderr, "{}\n", line); };
   } else {
     o.phi_a_deg = amplitude_or_default(a.phi_a, damping);
   }
@@ -414,6 +427,7 @@ void add_voyage(CLI::App& roll) {
   cmd->add_option("CONDITIONS", c->conditions, "conditions CSV")->required();
   add_model_options(cmd, c->model, true);
   add_amplitude_options(cmd, c->amplitude);
+  add_stochastic_exact_flag(cmd, c->amplitude);
   cmd->add_option("--speed-step", c->speed_step, "speed grid of the RAO tables (m/s)")
       ->capture_default_str();
   add_heel_options(cmd, c->table, c->ships, c->ship, c->rho_air);
@@ -479,7 +493,9 @@ void run_report(const ReportCli& c) {
     rep.conditions = read_voyage_conditions(c.conditions);
     const HeelInputs heel = load_heel(c.ships, c.ship, c.table);
     AmplitudeCli amplitude = c.amplitude;
-    if (!amplitude.stochastic) amplitude.phi_a = phi_a;  // the default, if any, is noted once
+    if (!amplitude.stochastic && !amplitude.stochastic_exact) {
+      amplitude.phi_a = phi_a;  // the default, if any, is noted once
+    }
     const VoyageOptions o = voyage_options(amplitude, g, c.speed_step, heel, c.rho_air, damping);
     rep.voyage = evaluate_voyage(model, damping, *rep.conditions, o);
     rep.notes.insert(rep.notes.end(), rep.voyage->notes.begin(), rep.voyage->notes.end());
@@ -497,9 +513,10 @@ void add_report(CLI::App& roll) {
       "and with --conditions the voyage time series (report.md, CSV, SVG and PNG)");
   add_model_options(cmd, c->model, true);
   cmd->add_option("--speed", c->speed, "ship speed (m/s) of the response curves")->required();
-  cmd->add_option("--phi-a", c->amplitude.phi_a, "roll amplitude (deg) of the damping");
-  cmd->add_flag("--stochastic", c->amplitude.stochastic,
-                "with --conditions: stochastic linearisation per row");
+  auto* phi = cmd->add_option("--phi-a", c->amplitude.phi_a, "roll amplitude (deg) of the damping");
+  phi->excludes(cmd->add_flag("--stochastic", c->amplitude.stochastic,
+                              "with --conditions: stochastic linearisation per row"));
+  add_stochastic_exact_flag(cmd, c->amplitude);
   cmd->add_option("--headings", c->headings, "headings of the response curves (deg)")
       ->capture_default_str();
   cmd->add_option("--periods", c->periods, "mean wave periods of the variance curves (s)")

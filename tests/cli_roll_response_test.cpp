@@ -210,6 +210,45 @@ TEST(CliRollVoyage, BundledExample) {
   EXPECT_FALSE(file_exists(dir.file("x.csv")));
 }
 
+TEST(CliRollVoyage, StochasticFromTablesOrExactPerRow) {
+  const ScratchDir dir;
+  const std::string conditions = dir.write("conditions.csv",
+                                           "time,Hs_m,T_s,wave_dir_deg,speed_m_s,heading_deg\n"
+                                           "2019-03-01T00:00,2.0,9.0,250,8.0,75\n"
+                                           "2019-03-01T01:00,2.5,9.5,260,8.5,75\n"
+                                           "2019-03-01T02:00,3.0,10.0,230,8.5,80\n");
+  auto run = [&](const std::string& mode, const std::string& out) {
+    return run_windcoef({"roll", "voyage", conditions, "--hull", examples() + "/pcc_hull.json",
+                         "--gm", "1.17", mode, "--out", dir.file(out)});
+  };
+  const auto tables = run("--stochastic", "tables.csv");
+  ASSERT_EQ(tables.exit_code, 0) << tables.err;
+  EXPECT_NE(tables.out.find("stochastic linearisation from tables at"), std::string::npos)
+      << tables.out;
+  EXPECT_NE(tables.err.find("RAO table at phi_a = "), std::string::npos) << tables.err;
+  const auto exact = run("--stochastic-exact", "exact.csv");
+  ASSERT_EQ(exact.exit_code, 0) << exact.err;
+  EXPECT_EQ(exact.out.find("from tables"), std::string::npos) << exact.out;
+  EXPECT_NE(exact.err.find("3 of 3 rows"), std::string::npos) << exact.err;
+  // The rows are at grid speeds: the two agree to the tables' interpolation error.
+  CsvReader a(dir.file("tables.csv")), b(dir.file("exact.csv"));
+  const std::size_t sa = a.require_column("sigma_phi_deg"), sb = b.require_column("sigma_phi_deg");
+  const std::size_t pa = a.require_column("phi_a_deg"), pb = b.require_column("phi_a_deg");
+  std::size_t rows = 0;
+  while (a.next() && b.next()) {
+    ++rows;
+    EXPECT_NEAR(a.number(sa), b.number(sb), 1e-3 * b.number(sb));
+    EXPECT_NEAR(a.number(pa), b.number(pb), 2e-3 * b.number(pb));
+  }
+  EXPECT_EQ(rows, 3u);
+  // A fixed amplitude and the exact iteration exclude each other.
+  const auto both =
+      run_windcoef({"roll", "voyage", conditions, "--hull", examples() + "/pcc_hull.json",
+                    "--phi-a", "5", "--stochastic-exact", "--out", dir.file("x.csv")});
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+  EXPECT_FALSE(file_exists(dir.file("x.csv")));
+}
+
 TEST(CliRollReport, WritesMarkdownDataAndFigures) {
   const ScratchDir dir;
   const std::vector<std::string> args = {
