@@ -151,8 +151,9 @@ struct AmplitudeCli {
 
 void add_amplitude_options(CLI::App* cmd, AmplitudeCli& a) {
   auto* phi = cmd->add_option("--phi-a", a.phi_a, "roll amplitude (deg) of the equivalent damping");
-  auto* st =
-      cmd->add_flag("--stochastic", a.stochastic, "stochastic linearisation per sea state (slow)");
+  auto* st = cmd->add_flag(
+      "--stochastic", a.stochastic,
+      "stochastic linearisation per sea state (voyages: from tables of linearisation amplitudes)");
   phi->excludes(st);
 }
 
@@ -162,7 +163,7 @@ void add_stochastic_exact_flag(CLI::App* cmd, AmplitudeCli& a) {
   auto* exact = cmd->add_flag(
       "--stochastic-exact", a.stochastic_exact,
       "stochastic linearisation iterated exactly for every row (slow) instead of interpolated "
-      "between RAO tables at 42 amplitudes (about 5e-4 relative)");
+      "between RAO tables at 42 amplitudes (which agree to about 1e-4 at grid speeds)");
   if (auto* phi = cmd->get_option_no_throw("--phi-a")) exact->excludes(phi);
 }
 
@@ -341,7 +342,7 @@ struct VoyageCli {
   std::string conditions;
   ModelCli model;
   AmplitudeCli amplitude;
-  double speed_step = 0.5;
+  double speed_step = 0.25;
   std::string table = "fujiwara1998";
   std::string ships, ship;
   double rho_air = 1.225;
@@ -444,7 +445,7 @@ struct ReportCli {
   std::string headings = "0:180:30";
   std::string periods = "6,8,10,12,14";
   std::string conditions;
-  double speed_step = 0.5;
+  double speed_step = 0.25;
   std::string table = "fujiwara1998";
   std::string ships, ship;
   double rho_air = 1.225;

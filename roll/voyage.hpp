@@ -46,7 +46,7 @@ struct VoyageOptions {
   double phi_a_deg = 0.0;         // kFixedAmplitude
   std::vector<double> omega;      // RAO frequencies, rad/s
   std::vector<double> alpha_deg;  // RAO directions, 0..180
-  double speed_step = 0.5;        // m/s, of the speed grid of the RAO tables
+  double speed_step = 0.25;       // m/s, of the speed grid of the RAO tables
   // kStochastic: iterate every row with stochastic_roll (exact, slow) instead of interpolating
   // the amplitude tables of StochasticVoyageEstimator.
   bool stochastic_exact = false;
