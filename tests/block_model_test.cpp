@@ -88,5 +88,39 @@ TEST(BlockModel, DegenerateBlocksAreRejected) {
   }
 }
 
+TEST(BlockModel, UnionPerimeterByHand) {
+  // One rectangle 10 x 2 on the waterline: the outline without the waterline is 10 + 2 + 2.
+  EXPECT_NEAR(union_perimeter({{0, 10, 0, 2}}, 0.0), 14.0, kTolerance);
+  // With a house [6,8]x[2,5] on top: the hull's top loses 2 and the house adds 3 + 2 + 3.
+  EXPECT_NEAR(union_perimeter({{0, 10, 0, 2}, {6, 8, 2, 5}}, 0.0), 20.0, kTolerance);
+  // Overlapping rectangles [0,4]x[1,3] and [2,6]x[1,3] are the one rectangle [0,6]x[1,3];
+  // nothing lies on the skipped line.
+  EXPECT_NEAR(union_perimeter({{0, 4, 1, 3}, {2, 6, 1, 3}}, -1.0), 16.0, kTolerance);
+  // The L shape of UnionAreaByInclusionExclusion: its outline runs 4 + 1 + 2 + 2 + 4 + 1 + 2 + 2.
+  EXPECT_NEAR(union_perimeter({{0, 4, 0, 2}, {2, 6, 1, 3}}, -1.0), 18.0, kTolerance);
+}
+
+TEST(BlockModel, IsherwoodInputsOfABoxShipByHand) {
+  // Hull [-50,50]x[0,5]; bridge [-40,-30]x[5,15]; a 0.4 m mast on it; cranes at [0,4], [5,9]
+  // (within 0.05 L = 5 m of each other: one group) and [30,34], each 10 m high.
+  const std::vector<Block> blocks = {
+      {BlockKind::kHull, "hull", -50, 50, 0, 5, 20},
+      {BlockKind::kSuperstructure, "bridge", -40, -30, 5, 15, 16},
+      {BlockKind::kDeckCargo, "mast", -35.2, -34.8, 15, 20, 0.4},
+      {BlockKind::kDeckCargo, "crane 1", 0, 4, 5, 15, 3},
+      {BlockKind::kDeckCargo, "crane 2", 5, 9, 5, 15, 3},
+      {BlockKind::kDeckCargo, "crane 3", 30, 34, 5, 15, 3},
+  };
+  const IsherwoodExtras e = isherwood_extras_from_blocks(blocks);
+  // S: the hull without the waterline (100 + 5 + 5), and each of the bridge and the three
+  // cranes adds its two 10 m sides; the slender mast does not count.
+  EXPECT_NEAR(e.S, 110.0 + 4 * 20.0, kTolerance);
+  // A_L = 500 + 100 + 2 + 3 * 40 = 722 with the x moment 0 - 3500 - 70 + 40 * (2 + 7 + 32) =
+  // -1930: the centroid lies at -1930/722 m, and the bow at 50 m.
+  EXPECT_NEAR(e.C_bow, 50.0 + 1930.0 / 722.0, kTolerance);
+  EXPECT_EQ(e.M, 3.0);  // the mast, the two close cranes, the forward crane
+  EXPECT_NEAR(e.A_SS, 100.0, kTolerance);
+}
+
 }  // namespace
 }  // namespace windcoef

@@ -30,7 +30,7 @@ TEST(CliFleet, WritesADatasetThatLoadsAndSummarises) {
   EXPECT_EQ(d.ships.header,
             (std::vector<std::string>{"ship_id", "type", "L", "B", "A_T", "A_L", "A_OD", "C",
                                       "C_BR", "H_BR", "H_C", "condition", "group", "source",
-                                      "blendermann_type"}));
+                                      "blendermann_type", "S", "C_bow", "M", "A_SS"}));
   // 41/68 of 12 = 7.2 -> 7 ships with C_K; every ship has the 19 angles of 0..180 step 10.
   EXPECT_EQ(d.count_with(Coefficient::kK), 7u);
   for (const Ship& s : d.ships.ships) EXPECT_EQ(s.curve(Coefficient::kX).size(), 19u);

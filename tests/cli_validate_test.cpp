@@ -116,8 +116,8 @@ bool is_png(const std::string& path) {
   return s.size() > 8 && s.substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8);
 }
 
-// A fleet of 20 ships (noise 0.01) with the Isherwood columns for its first 3 ships and no
-// Blendermann type for its 5th.
+// A fleet of 20 ships (noise 0.01) with the Isherwood columns (which the generator writes) left
+// only for its first 3 ships, and no Blendermann type for its 5th.
 struct SmallFleet {
   ScratchDir dir;
   std::string data;
@@ -136,27 +136,25 @@ struct SmallFleet {
         continue;
       }
       if (header) {
-        EXPECT_EQ(line.substr(line.size() - 16), "blendermann_type");
-        out += line + ",S,M,A_SS,C_bow\n";
+        EXPECT_EQ(line.substr(line.size() - 31), "blendermann_type,S,C_bow,M,A_SS");
+        out += line + "\n";
         header = false;
         continue;
       }
       std::vector<std::string> cells;
       std::stringstream row(line);
       for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+      EXPECT_EQ(cells.size(), 19u);
       ids.push_back(cells[0]);
-      const double L = std::stod(cells[2]), A_L = std::stod(cells[5]);
       if (ids.size() == 5) {
-        cells.back().clear();
+        cells[14].clear();
         no_blendermann = cells[0];
       }
-      for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];
-      if (ids.size() <= 3) {
-        out += "," + std::to_string(2.3 * L) + ",2," + std::to_string(0.3 * A_L) + "," +
-               std::to_string(0.52 * L) + "\n";
-      } else {
-        out += ",,,,\n";
+      if (ids.size() > 3) {
+        for (std::size_t i = 15; i < cells.size(); ++i) cells[i].clear();
       }
+      for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];
+      out += "\n";
     }
     dir.write("fleet/ships.csv", out);
   }
@@ -269,8 +267,8 @@ TEST(CliValidate, Fleet68StandardErrorsAgreeWithAnIndependentRecomputation) {
   const std::string ships = fleet68() + "/ships.csv";
 
   // Rows: all 68 ships in C_X, C_Y, C_N and the 41 with C_K for fujiwara1998, blendermann1994,
-  // regenerated in-sample and leave-one-out; C_X of all 68 for fujiwara2005; none for
-  // isherwood1972, whose inputs S, M, A_SS, C_bow the fleet does not have.
+  // regenerated in-sample and leave-one-out; C_X of all 68 for fujiwara2005; C_X, C_Y, C_N of
+  // all 68 for isherwood1972 (the generator gives S, C_bow, M, A_SS from the block models).
   std::size_t curves = 0, ships_count = 0;
   for (const auto& [ship, by_c] : measured) {
     curves += by_c.size();
@@ -278,12 +276,10 @@ TEST(CliValidate, Fleet68StandardErrorsAgreeWithAnIndependentRecomputation) {
   }
   ASSERT_EQ(ships_count, 68u);
   ASSERT_EQ(curves, 68u * 3 + 41);
-  EXPECT_EQ(rows.size(), 4 * curves + 68);
+  EXPECT_EQ(rows.size(), 4 * curves + 68 + 3 * 68);
   const std::string methods = read_text_file(report + "/methods.csv");
-  EXPECT_NE(methods.find("\nisherwood1972,"), std::string::npos);
-  EXPECT_NE(methods.find(",CX CY CN,0,68,"), std::string::npos) << methods;
-  const std::string md = read_text_file(report + "/report.md");
-  EXPECT_NE(md.find("isherwood1972: not scored on any ship"), std::string::npos);
+  EXPECT_NE(methods.find("\nisherwood1972,\"Isherwood"), std::string::npos) << methods;
+  EXPECT_NE(methods.find("(C_X, C_Y, C_N; no C_K)\",CX CY CN,68,0,"), std::string::npos) << methods;
 
   // A method's row against its curve from `windcoef estimate`.
   auto check = [&](const std::string& method, const std::string& curves_file,
@@ -315,6 +311,10 @@ TEST(CliValidate, Fleet68StandardErrorsAgreeWithAnIndependentRecomputation) {
   check("blendermann1994", b94, "C03", "CN");
   const std::string f05 = estimate({"--method", "fujiwara2005"}, dir.file("f05.csv"));
   check("fujiwara2005", f05, "F02", "CX");
+  const std::string i72 = estimate({"--method", "isherwood1972"}, dir.file("i72.csv"));
+  check("isherwood1972", i72, "T01", "CX");
+  check("isherwood1972", i72, "G03", "CY");
+  check("isherwood1972", i72, "O02", "CN");
 
   // In-sample: the table `windcoef fit` regenerates from all 68 ships.
   ASSERT_EQ(run_windcoef({"fit", fleet68(), "--out", dir.file("all.csv")}).exit_code, 0);

@@ -64,6 +64,82 @@ ProjectedArea union_area(const std::vector<Rectangle>& rects) {
   return out;
 }
 
+double union_perimeter(const std::vector<Rectangle>& rects, double v_skip) {
+  // On the grid of union_area, every side of a covered cell whose neighbour is not covered (or
+  // lies outside the grid) is outline.
+  const std::vector<double> us = sorted_edges(rects, true);
+  const std::vector<double> vs = sorted_edges(rects, false);
+  if (us.size() < 2 || vs.size() < 2) return 0.0;
+  const std::size_t nu = us.size() - 1, nv = vs.size() - 1;
+  std::vector<char> covered(nu * nv, 0);
+  for (std::size_t i = 0; i < nu; ++i) {
+    const double uc = 0.5 * (us[i] + us[i + 1]);
+    for (std::size_t j = 0; j < nv; ++j) {
+      const double vc = 0.5 * (vs[j] + vs[j + 1]);
+      covered[i * nv + j] = std::any_of(rects.begin(), rects.end(), [&](const Rectangle& r) {
+        return r.u0 < uc && uc < r.u1 && r.v0 < vc && vc < r.v1;
+      });
+    }
+  }
+  auto at = [&](std::ptrdiff_t i, std::ptrdiff_t j) {
+    return i >= 0 && j >= 0 && i < static_cast<std::ptrdiff_t>(nu) &&
+           j < static_cast<std::ptrdiff_t>(nv) &&
+           covered[static_cast<std::size_t>(i) * nv + static_cast<std::size_t>(j)] != 0;
+  };
+  double perimeter = 0.0;
+  for (std::size_t i = 0; i < nu; ++i) {
+    for (std::size_t j = 0; j < nv; ++j) {
+      if (!at(static_cast<std::ptrdiff_t>(i), static_cast<std::ptrdiff_t>(j))) continue;
+      const auto ii = static_cast<std::ptrdiff_t>(i), jj = static_cast<std::ptrdiff_t>(j);
+      const double du = us[i + 1] - us[i], dv = vs[j + 1] - vs[j];
+      if (!at(ii - 1, jj)) perimeter += dv;
+      if (!at(ii + 1, jj)) perimeter += dv;
+      if (!at(ii, jj - 1) && vs[j] != v_skip) perimeter += du;
+      if (!at(ii, jj + 1) && vs[j + 1] != v_skip) perimeter += du;
+    }
+  }
+  return perimeter;
+}
+
+IsherwoodExtras isherwood_extras_from_blocks(const std::vector<Block>& blocks) {
+  const ShipGeometry g = geometry_from_blocks(blocks);  // validates the blocks
+  std::vector<Rectangle> solid, superstructure;
+  double x_max = blocks.front().x_fore;
+  struct Range {
+    double aft, fore;
+  };
+  std::vector<Range> masts;
+  for (const Block& b : blocks) {
+    x_max = std::max(x_max, b.x_fore);
+    if (b.x_fore - b.x_aft >= 1.0) solid.push_back(lateral(b));
+    if (in_superstructure(b.kind)) superstructure.push_back(lateral(b));
+    const bool mast_like =
+        b.name.starts_with("mast") || b.name.starts_with("crane") || b.name.starts_with("gantry");
+    if (b.kind == BlockKind::kDeckCargo && mast_like) masts.push_back({b.x_aft, b.x_fore});
+  }
+  std::sort(masts.begin(), masts.end(),
+            [](const Range& a, const Range& b) { return a.aft < b.aft; });
+  int groups = 0;
+  double group_fore = 0.0;
+  for (const Range& m : masts) {
+    if (groups == 0 || m.aft > group_fore + 0.05 * g.L) {
+      ++groups;
+      group_fore = m.fore;
+    } else {
+      group_fore = std::max(group_fore, m.fore);
+    }
+  }
+  IsherwoodExtras e;
+  e.S = union_perimeter(solid, 0.0);
+  // The centroid of A_L in x is midship + C, midship the middle of the blocks' extent.
+  double x_min = blocks.front().x_aft;
+  for (const Block& b : blocks) x_min = std::min(x_min, b.x_aft);
+  e.C_bow = x_max - (0.5 * (x_min + x_max) + g.C);
+  e.M = groups;
+  e.A_SS = union_area(superstructure).area;
+  return e;
+}
+
 ShipGeometry geometry_from_blocks(const std::vector<Block>& blocks) {
   std::vector<Rectangle> all_lateral;
   std::vector<Rectangle> all_frontal;

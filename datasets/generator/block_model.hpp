@@ -55,6 +55,25 @@ struct Rectangle {
 // Exact area and centroid of the union of the rectangles (all with u0 < u1, v0 < v1).
 ProjectedArea union_area(const std::vector<Rectangle>& rectangles);
 
+// The perimeter of the union of the rectangles, leaving out the parts of its outline that lie on
+// the line v = v_skip (the waterline of a lateral projection).
+double union_perimeter(const std::vector<Rectangle>& rectangles, double v_skip);
+
+// The extra inputs of Isherwood (1972) (estimate/isherwood1972.hpp) from the blocks:
+//   S      perimeter of the lateral projection without the waterline and without slender blocks
+//          (an x extent under 1 m: masts, gantry frames)
+//   C_bow  distance from the bow (the foremost block end) to the centroid of A_L
+//   M      groups of masts, cranes and gantries (deck-cargo blocks so named): blocks whose x
+//          ranges overlap or lie within 0.05 L of each other form one group
+//   A_SS   lateral area of the superstructure and funnel (without deck cargo, unlike A_OD)
+struct IsherwoodExtras {
+  double S = 0.0;
+  double C_bow = 0.0;
+  double M = 0.0;
+  double A_SS = 0.0;
+};
+IsherwoodExtras isherwood_extras_from_blocks(const std::vector<Block>& blocks);
+
 // The geometry of Fig. 1 from the blocks, as defined above. The blocks must include at least one
 // hull and one superstructure block, all with positive extents (ProblemError otherwise, naming the
 // block).

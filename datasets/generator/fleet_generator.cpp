@@ -213,6 +213,10 @@ Fleet generate_fleet(const FleetOptions& options) {
       SeededRandom geometry_rng = SeededRandom::stream(options.seed, 1 + slot, kGeometryStream);
       ship.blocks = design_ship(k.kind, geometry_rng);
       ship.geometry = rounded(geometry_from_blocks(ship.blocks));
+      ship.isherwood = isherwood_extras_from_blocks(ship.blocks);
+      for (double* v : {&ship.isherwood.S, &ship.isherwood.C_bow, &ship.isherwood.A_SS}) {
+        *v = round_centi(*v);
+      }
       ship.truth = truth_curves(options.truth, k.kind, ship.geometry, psi);
       ship.measured = ship.truth;
 

@@ -83,7 +83,8 @@ struct GeneratedShip {
   std::string id;  // group prefix and number: T01, G03, C11, P02, F07, O10
   ShipKind kind = ShipKind::kCargo;
   std::vector<Block> blocks;
-  ShipGeometry geometry;  // from the blocks, rounded to 0.01
+  ShipGeometry geometry;      // from the blocks, rounded to 0.01
+  IsherwoodExtras isherwood;  // S, C_bow, M, A_SS from the blocks, rounded to 0.01
   // On the fleet's angle grid, indexed by index_of(Coefficient).
   std::array<std::vector<double>, 4> truth;     // noise-free truth (without other harmonics)
   std::array<std::vector<double>, 4> measured;  // what the dataset holds; C_K empty when missing

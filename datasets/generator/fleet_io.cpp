@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <vector>
 
@@ -33,7 +34,8 @@ void append_comment(std::string& out, const Fleet& fleet, std::string_view what)
 }
 
 constexpr std::string_view kShipsHeader =
-    "ship_id,type,L,B,A_T,A_L,A_OD,C,C_BR,H_BR,H_C,condition,group,source,blendermann_type";
+    "ship_id,type,L,B,A_T,A_L,A_OD,C,C_BR,H_BR,H_C,condition,group,source,blendermann_type,S,"
+    "C_bow,M,A_SS";
 // The `source` cell: kSourcePrefix, the seed, kSourceTruth, the truth's name, ")".
 constexpr std::string_view kSourcePrefix = "synthetic (windcoef fleet seed ";
 constexpr std::string_view kSourceTruth = " truth ";
@@ -42,6 +44,12 @@ std::string source_text(const Fleet& fleet) {
   return fmt::format("{}{}{}{})", kSourcePrefix, fleet.options.seed, kSourceTruth,
                      fleet.options.truth.name);
 }
+
+// S, C_bow, M, A_SS: the last four columns of ships.csv.
+std::array<double, 4> isherwood_values(const IsherwoodExtras& e) {
+  return {e.S, e.C_bow, e.M, e.A_SS};
+}
+constexpr std::array<std::string_view, 4> kIsherwoodColumns = {"S", "C_bow", "M", "A_SS"};
 
 std::string spread_text(const Spread& s, int decimals) {
   return fmt::format("{:.{}f} {:.{}f} {:.{}f}", s.min, decimals, s.mean, decimals, s.max, decimals);
@@ -77,7 +85,12 @@ std::string fleet_ships_csv(const Fleet& fleet) {
       out += ',';
       append_number(out, v);
     }
-    out += fmt::format(",{},{},{},{}\n", info.condition, info.group, source, info.blendermann_type);
+    out += fmt::format(",{},{},{},{}", info.condition, info.group, source, info.blendermann_type);
+    for (const double v : isherwood_values(s.isherwood)) {
+      out += ',';
+      append_number(out, v);
+    }
+    out += '\n';
   }
   return out;
 }
@@ -166,6 +179,10 @@ Dataset fleet_dataset(const Fleet& fleet, const std::string& directory) {
                   {"group", std::string(info.group)},
                   {"source", source},
                   {"blendermann_type", std::to_string(info.blendermann_type)}};
+    const auto extras = isherwood_values(g.isherwood);
+    for (std::size_t k = 0; k < extras.size(); ++k) {
+      ship.extra.emplace_back(std::string(kIsherwoodColumns[k]), format_number(extras[k]));
+    }
     for (const Coefficient c : kAllCoefficients) {
       const std::vector<double>& curve = g.measured[index_of(c)];
       auto& samples = ship.curves[index_of(c)];
