@@ -23,6 +23,32 @@ std::vector<double> sorted_edges(const std::vector<Rectangle>& rects, bool u) {
   return edges;
 }
 
+// The plane cut at every edge of the rectangles: each cell of the grid is either inside some
+// rectangle or outside all of them, so a union is a set of whole cells.
+struct CoveredGrid {
+  std::vector<double> us, vs;
+  std::vector<char> inside;  // [u cell][v cell]
+
+  explicit CoveredGrid(const std::vector<Rectangle>& rects)
+      : us(sorted_edges(rects, true)), vs(sorted_edges(rects, false)) {
+    inside.assign(nu() * nv(), 0);
+    for (std::size_t i = 0; i < nu(); ++i) {
+      const double uc = 0.5 * (us[i] + us[i + 1]);
+      for (std::size_t j = 0; j < nv(); ++j) {
+        const double vc = 0.5 * (vs[j] + vs[j + 1]);
+        inside[i * nv() + j] = std::any_of(rects.begin(), rects.end(), [&](const Rectangle& r) {
+          return r.u0 < uc && uc < r.u1 && r.v0 < vc && vc < r.v1;
+        });
+      }
+    }
+  }
+  [[nodiscard]] std::size_t nu() const { return us.empty() ? 0 : us.size() - 1; }
+  [[nodiscard]] std::size_t nv() const { return vs.empty() ? 0 : vs.size() - 1; }
+  [[nodiscard]] bool covered(std::size_t i, std::size_t j) const {
+    return inside[i * nv() + j] != 0;
+  }
+};
+
 Rectangle lateral(const Block& b) { return {b.x_aft, b.x_fore, b.z_bottom, b.z_top}; }
 Rectangle frontal(const Block& b) { return {-0.5 * b.width, 0.5 * b.width, b.z_bottom, b.z_top}; }
 
@@ -33,23 +59,17 @@ bool in_superstructure(BlockKind k) {
 }  // namespace
 
 ProjectedArea union_area(const std::vector<Rectangle>& rects) {
-  // Cut the plane at every edge: each cell of the grid is either inside some rectangle or
-  // outside all of them, so the union is a sum of whole cells.
-  const std::vector<double> us = sorted_edges(rects, true);
-  const std::vector<double> vs = sorted_edges(rects, false);
+  const CoveredGrid grid(rects);
   double area = 0.0;
   double moment_u = 0.0;
   double moment_v = 0.0;
-  for (std::size_t i = 0; i + 1 < us.size(); ++i) {
-    const double uc = 0.5 * (us[i] + us[i + 1]);
-    const double du = us[i + 1] - us[i];
-    for (std::size_t j = 0; j + 1 < vs.size(); ++j) {
-      const double vc = 0.5 * (vs[j] + vs[j + 1]);
-      const bool covered = std::any_of(rects.begin(), rects.end(), [&](const Rectangle& r) {
-        return r.u0 < uc && uc < r.u1 && r.v0 < vc && vc < r.v1;
-      });
-      if (!covered) continue;
-      const double a = du * (vs[j + 1] - vs[j]);
+  for (std::size_t i = 0; i < grid.nu(); ++i) {
+    const double uc = 0.5 * (grid.us[i] + grid.us[i + 1]);
+    const double du = grid.us[i + 1] - grid.us[i];
+    for (std::size_t j = 0; j < grid.nv(); ++j) {
+      if (!grid.covered(i, j)) continue;
+      const double vc = 0.5 * (grid.vs[j] + grid.vs[j + 1]);
+      const double a = du * (grid.vs[j + 1] - grid.vs[j]);
       area += a;
       moment_u += a * uc;
       moment_v += a * vc;
@@ -65,37 +85,23 @@ ProjectedArea union_area(const std::vector<Rectangle>& rects) {
 }
 
 double union_perimeter(const std::vector<Rectangle>& rects, double v_skip) {
-  // On the grid of union_area, every side of a covered cell whose neighbour is not covered (or
-  // lies outside the grid) is outline.
-  const std::vector<double> us = sorted_edges(rects, true);
-  const std::vector<double> vs = sorted_edges(rects, false);
-  if (us.size() < 2 || vs.size() < 2) return 0.0;
-  const std::size_t nu = us.size() - 1, nv = vs.size() - 1;
-  std::vector<char> covered(nu * nv, 0);
-  for (std::size_t i = 0; i < nu; ++i) {
-    const double uc = 0.5 * (us[i] + us[i + 1]);
-    for (std::size_t j = 0; j < nv; ++j) {
-      const double vc = 0.5 * (vs[j] + vs[j + 1]);
-      covered[i * nv + j] = std::any_of(rects.begin(), rects.end(), [&](const Rectangle& r) {
-        return r.u0 < uc && uc < r.u1 && r.v0 < vc && vc < r.v1;
-      });
-    }
-  }
-  auto at = [&](std::ptrdiff_t i, std::ptrdiff_t j) {
-    return i >= 0 && j >= 0 && i < static_cast<std::ptrdiff_t>(nu) &&
-           j < static_cast<std::ptrdiff_t>(nv) &&
-           covered[static_cast<std::size_t>(i) * nv + static_cast<std::size_t>(j)] != 0;
+  // Every side of a covered cell whose neighbour is not covered (or lies outside the grid) is
+  // outline.
+  const CoveredGrid grid(rects);
+  auto at = [&](std::size_t i, std::size_t j, int di, int dj) {
+    if ((di < 0 && i == 0) || (dj < 0 && j == 0)) return false;
+    const std::size_t ii = i + static_cast<std::size_t>(di), jj = j + static_cast<std::size_t>(dj);
+    return ii < grid.nu() && jj < grid.nv() && grid.covered(ii, jj);
   };
   double perimeter = 0.0;
-  for (std::size_t i = 0; i < nu; ++i) {
-    for (std::size_t j = 0; j < nv; ++j) {
-      if (!at(static_cast<std::ptrdiff_t>(i), static_cast<std::ptrdiff_t>(j))) continue;
-      const auto ii = static_cast<std::ptrdiff_t>(i), jj = static_cast<std::ptrdiff_t>(j);
-      const double du = us[i + 1] - us[i], dv = vs[j + 1] - vs[j];
-      if (!at(ii - 1, jj)) perimeter += dv;
-      if (!at(ii + 1, jj)) perimeter += dv;
-      if (!at(ii, jj - 1) && vs[j] != v_skip) perimeter += du;
-      if (!at(ii, jj + 1) && vs[j + 1] != v_skip) perimeter += du;
+  for (std::size_t i = 0; i < grid.nu(); ++i) {
+    for (std::size_t j = 0; j < grid.nv(); ++j) {
+      if (!grid.covered(i, j)) continue;
+      const double du = grid.us[i + 1] - grid.us[i], dv = grid.vs[j + 1] - grid.vs[j];
+      if (!at(i, j, -1, 0)) perimeter += dv;
+      if (!at(i, j, 1, 0)) perimeter += dv;
+      if (!at(i, j, 0, -1) && grid.vs[j] != v_skip) perimeter += du;
+      if (!at(i, j, 0, 1) && grid.vs[j + 1] != v_skip) perimeter += du;
     }
   }
   return perimeter;
