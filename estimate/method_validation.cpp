@@ -71,7 +71,13 @@ MethodEstimates method_estimates(const WindCoefficientMethod& method, const Ship
     std::string missing = method.missing_inputs(ships, ship);
     if (missing.empty()) {
       out.ships.push_back(method.bind(ships, ship));
-      for (std::string& w : method.ship_warnings(ships, ship)) out.notes.push_back(std::move(w));
+      // Only what concerns the coefficients this ship is scored on (those it has curves of).
+      CoefficientMask measured;
+      for (const Coefficient c : kAllCoefficients)
+        measured.has[index_of(c)] = !ship.curve(c).empty();
+      for (std::string& w : method.ship_warnings(ships, ship, measured)) {
+        out.notes.push_back(std::move(w));
+      }
     } else {
       out.ships.push_back(nullptr);
     }

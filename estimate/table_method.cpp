@@ -12,25 +12,56 @@
 namespace windcoef {
 
 std::vector<RangeViolation> range_violations(const CoefficientTable& table,
-                                             const GeometryVariables& vars) {
+                                             const GeometryVariables& vars,
+                                             const CoefficientMask& families) {
   std::vector<RangeViolation> out;
-  for (const VariableRange& range : table.ranges) {
-    const auto index = variable_index(range.variable);
-    if (!index) {
-      throw InputError(fmt::format("table '{}': the sample range names the unknown variable '{}'",
-                                   table.name, range.variable));
+  // Outside `ranges`, those of `family` ("" = all entries); a variable already outside the
+  // table's ranges is not named again for a family.
+  auto check = [&](const std::vector<VariableRange>& ranges, const std::string& family) {
+    for (const VariableRange& range : ranges) {
+      const auto index = variable_index(range.variable);
+      if (!index) {
+        throw InputError(fmt::format("table '{}': the sample range names the unknown variable '{}'",
+                                     table.name, range.variable));
+      }
+      const double value = vars[*index];
+      if (value >= range.min && value <= range.max) continue;
+      if (!family.empty() && std::any_of(out.begin(), out.end(), [&](const RangeViolation& v) {
+            return v.family.empty() && v.variable == range.variable;
+          })) {
+        continue;
+      }
+      const bool used =
+          std::any_of(table.entries.begin(), table.entries.end(), [&](const TableEntry& e) {
+            return e.index == index &&
+                   (family.empty() || column_name(e.series.coefficient) == family);
+          });
+      if (!family.empty() && !used) continue;  // only what that family's series depend on
+      out.push_back(RangeViolation{range.variable, value, range.min, range.max, used, family});
     }
-    const double value = vars[*index];
-    if (value >= range.min && value <= range.max) continue;
-    const bool used = std::any_of(table.entries.begin(), table.entries.end(),
-                                  [&](const TableEntry& e) { return e.index == index; });
-    out.push_back(RangeViolation{range.variable, value, range.min, range.max, used});
+  };
+  check(table.ranges, "");
+  for (const auto& [family, ranges] : table.family_ranges) {
+    const bool present = std::any_of(
+        table.entries.begin(), table.entries.end(),
+        [&](const TableEntry& e) { return column_name(e.series.coefficient) == family; });
+    const bool wanted =
+        std::any_of(kAllCoefficients.begin(), kAllCoefficients.end(),
+                    [&](Coefficient c) { return families[c] && column_name(c) == family; });
+    if (present && wanted) check(ranges, family);
   }
   return out;
 }
 
 std::string describe_range_violation(const std::string& ship_id, const std::string& table_name,
                                      const RangeViolation& v) {
+  if (!v.family.empty()) {
+    return fmt::format(
+        "ship '{}': {} = {} is outside the range {}..{} of the ships with {} in table '{}' "
+        "({} extrapolation)",
+        ship_id, v.variable, format_number(v.value), format_number(v.min), format_number(v.max),
+        v.family, table_name, v.family);
+  }
   return fmt::format(
       "ship '{}': {} = {} is outside the sample range {}..{} of table '{}' "
       "(extrapolation{})",
@@ -120,12 +151,13 @@ class TableMethod final : public WindCoefficientMethod {
     return std::make_unique<SeriesShipCoefficients>(series_of(ships, ship));
   }
 
-  [[nodiscard]] std::vector<std::string> ship_warnings(const ShipTable& ships,
-                                                       const Ship& ship) const override {
+  using WindCoefficientMethod::ship_warnings;
+  [[nodiscard]] std::vector<std::string> ship_warnings(
+      const ShipTable& ships, const Ship& ship, const CoefficientMask& wanted) const override {
     std::vector<std::string> out;
     if (table_.ranges.empty() || !missing_inputs(ships, ship).empty()) return out;
     for (const RangeViolation& v :
-         range_violations(table_, geometry_variables(ships.geometry(ship)))) {
+         range_violations(table_, geometry_variables(ships.geometry(ship)), wanted)) {
       out.push_back(describe_range_violation(ship.id, table_.name, v));
     }
     return out;

@@ -24,8 +24,8 @@ std::vector<WindCoefficients> ShipCoefficients::at(std::span<const double> psi_d
   return out;
 }
 
-std::vector<std::string> WindCoefficientMethod::ship_warnings(const ShipTable& /*ships*/,
-                                                              const Ship& /*ship*/) const {
+std::vector<std::string> WindCoefficientMethod::ship_warnings(
+    const ShipTable& /*ships*/, const Ship& /*ship*/, const CoefficientMask& /*wanted*/) const {
   return {};
 }
 

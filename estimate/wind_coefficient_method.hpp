@@ -82,9 +82,16 @@ class WindCoefficientMethod {
   [[nodiscard]] virtual std::unique_ptr<ShipCoefficients> bind(const ShipTable& ships,
                                                                const Ship& ship) const = 0;
 
-  // Things a user should know about one ship (e.g. geometry outside a table's sample range).
+  // Things a user should know about one ship (e.g. geometry outside a table's sample range);
+  // `wanted`: the coefficients whose estimates will be used (a warning that concerns only the
+  // others may be left out, e.g. of C_K for a ship whose C_K is not scored).
   [[nodiscard]] virtual std::vector<std::string> ship_warnings(const ShipTable& ships,
-                                                               const Ship& ship) const;
+                                                               const Ship& ship,
+                                                               const CoefficientMask& wanted) const;
+  [[nodiscard]] std::vector<std::string> ship_warnings(const ShipTable& ships,
+                                                       const Ship& ship) const {
+    return ship_warnings(ships, ship, CoefficientMask::all_four());
+  }
   // Things a user should know about the method as a whole, said once (e.g. that a table has no
   // sample ranges, or that C_K is not provided).
   [[nodiscard]] virtual std::vector<std::string> method_notes() const;

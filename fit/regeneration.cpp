@@ -244,6 +244,12 @@ RegenerationResult regenerate_from_stage1(BoundaryLayerResult correction,
   }
   result.table.settings = table_settings(result);
   result.table.ranges = ranges_of(all_variables);
+  for (const RegenerationSample& sample : result.samples) {
+    if (sample.ships.size() == ships.size()) continue;
+    for (const Coefficient c : sample.families) {
+      result.table.family_ranges[std::string(column_name(c))] = sample.ranges;
+    }
+  }
   validate_table(result.table, dataset.name);
 
   result.accuracy = table_accuracy(result.table, dataset);

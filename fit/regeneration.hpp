@@ -25,9 +25,10 @@
 // Variable ranges (CoefficientTable::ranges), for the estimator's extrapolation warning: each of
 // the 34 variables' min and max over ALL ships of the dataset, i.e. over the union of the
 // regression samples. This is the sample of C_X, C_Y and C_N whenever every ship has them; the
-// C_K regressions use only the ships with C_K, whose ranges are narrower. The table carries one
-// range per variable, so a geometry inside the stored range can still lie outside the C_K sample;
-// the result keeps each sample's ranges (RegenerationSample::ranges) and the report lists them.
+// C_K regressions use only the ships with C_K, whose ranges are narrower: a family whose sample
+// is a part of the ships also gets its own ranges (CoefficientTable::family_ranges, e.g. "CK"),
+// so that the estimator can warn of an extrapolation of that family alone. The result keeps each
+// sample's ranges (RegenerationSample::ranges) and the report lists them.
 //
 // Failure: InputError for a dataset or options that break the contract (a ship without complete
 // geometry, k_q missing for ships with a profile, bad stepwise thresholds); ProblemError when a

@@ -64,6 +64,7 @@ CoefficientTable load_table(const std::string& name_or_path) {
       if (same_entries(table, described)) {
         table.settings = std::move(described.settings);
         table.ranges = std::move(described.ranges);
+        table.family_ranges = std::move(described.family_ranges);
         table.settings["metadata_from"] = sibling.string();
       }
     } catch (const InputError&) {

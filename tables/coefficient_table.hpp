@@ -46,6 +46,10 @@ struct CoefficientTable {
   // Metadata of a regenerated table (empty for a published one).
   std::map<std::string, std::string> settings;  // e.g. alpha, f_in, f_out, dataset
   std::vector<VariableRange> ranges;
+  // The ranges over the sample of one coefficient family ("CX".."CK") where that sample is a
+  // part of the ships (C_K measured on fewer ships): an estimate inside `ranges` can still be an
+  // extrapolation of that family's regressions.
+  std::map<std::string, std::vector<VariableRange>> family_ranges;
 
   // The series terms present, in first-appearance order.
   [[nodiscard]] std::vector<SeriesTerm> series_terms() const;

@@ -100,7 +100,8 @@ CoefficientTable read_table_json_text(const std::string& name, const std::string
   }
   const Reader r(name);
   if (!root.is_object()) r.fail("", "a coefficient table is a JSON object");
-  r.only_keys(root, "", {"format", "version", "name", "settings", "ranges", "entries"});
+  r.only_keys(root, "",
+              {"format", "version", "name", "settings", "ranges", "family_ranges", "entries"});
   if (root.contains("format") && r.text(root["format"], "/format") != kFormat) {
     r.fail("/format", fmt::format("must be \"{}\"", kFormat));
   }
@@ -121,11 +122,11 @@ CoefficientTable read_table_json_text(const std::string& name, const std::string
       table.settings[key] = r.text(value, "/settings/" + key);
     }
   }
-  if (root.contains("ranges")) {
-    const Json& ranges = root["ranges"];
-    if (!ranges.is_array()) r.fail("/ranges", "must be an array");
+  auto read_ranges = [&r](const Json& ranges, const std::string& where) {
+    std::vector<VariableRange> out;
+    if (!ranges.is_array()) r.fail(where, "must be an array");
     for (std::size_t i = 0; i < ranges.size(); ++i) {
-      const std::string at = fmt::format("/ranges/{}", i);
+      const std::string at = fmt::format("{}/{}", where, i);
       const Json& item = ranges[i];
       if (!item.is_object()) r.fail(at, "must be an object");
       r.only_keys(item, at, {"variable", "min", "max"});
@@ -137,7 +138,19 @@ CoefficientTable read_table_json_text(const std::string& name, const std::string
       range.min = r.number(r.member(item, at, "min"), at + "/min");
       range.max = r.number(r.member(item, at, "max"), at + "/max");
       if (range.min > range.max) r.fail(at, "min is above max");
-      table.ranges.push_back(range);
+      out.push_back(range);
+    }
+    return out;
+  };
+  if (root.contains("ranges")) table.ranges = read_ranges(root["ranges"], "/ranges");
+  if (root.contains("family_ranges")) {
+    const Json& families = root["family_ranges"];
+    if (!families.is_object()) r.fail("/family_ranges", "must be an object");
+    for (const auto& [family, ranges] : families.items()) {
+      if (family != "CX" && family != "CY" && family != "CN" && family != "CK") {
+        r.fail("/family_ranges/" + family, "the families are CX, CY, CN and CK");
+      }
+      table.family_ranges[family] = read_ranges(ranges, "/family_ranges/" + family);
     }
   }
 
@@ -208,11 +221,19 @@ std::string table_to_json(const CoefficientTable& table) {
   Json settings = Json::object();
   for (const auto& [key, value] : table.settings) settings[key] = value;
   root["settings"] = settings;
-  Json ranges = Json::array();
-  for (const VariableRange& range : table.ranges) {
-    ranges.push_back(Json{{"variable", range.variable}, {"min", range.min}, {"max", range.max}});
+  auto ranges_json = [](const std::vector<VariableRange>& ranges) {
+    Json out = Json::array();
+    for (const VariableRange& range : ranges) {
+      out.push_back(Json{{"variable", range.variable}, {"min", range.min}, {"max", range.max}});
+    }
+    return out;
+  };
+  root["ranges"] = ranges_json(table.ranges);
+  if (!table.family_ranges.empty()) {
+    Json families = Json::object();
+    for (const auto& [family, ranges] : table.family_ranges) families[family] = ranges_json(ranges);
+    root["family_ranges"] = families;
   }
-  root["ranges"] = ranges;
   Json entries = Json::array();
   for (const TableEntry& e : table.entries) {
     Json item{{"coefficient", term_label(e.series)},

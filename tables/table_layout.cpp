@@ -148,12 +148,16 @@ std::string table_to_markdown(const CoefficientTable& table, const TableLayoutOp
       out += fmt::format("- {}: {}\n", key, markdown_code(value));
     }
   }
-  if (!table.ranges.empty()) {
-    out += "\nVariable ranges over the sample:\n\n| variable | min | max |\n|---|---:|---:|\n";
-    for (const VariableRange& range : table.ranges) {
+  auto ranges_table = [&](const std::string& title, const std::vector<VariableRange>& ranges) {
+    out += "\n" + title + ":\n\n| variable | min | max |\n|---|---:|---:|\n";
+    for (const VariableRange& range : ranges) {
       out += fmt::format("| {} | {} | {} |\n", markdown_code(range.variable),
                          format_number(range.min), format_number(range.max));
     }
+  };
+  if (!table.ranges.empty()) ranges_table("Variable ranges over the sample", table.ranges);
+  for (const auto& [family, ranges] : table.family_ranges) {
+    ranges_table(fmt::format("Variable ranges over the ships with {}", family), ranges);
   }
   return out;
 }
@@ -188,14 +192,19 @@ std::string table_to_latex(const CoefficientTable& table, const TableLayoutOptio
     out += " \\\\\n";
   }
   out += "\\hline\n\\end{tabular}\n";
-  if (!table.ranges.empty()) {
+  auto ranges_table = [&](const std::vector<VariableRange>& ranges) {
     out += "\n\\begin{tabular}{lrr}\n\\hline\nvariable & min & max \\\\\n\\hline\n";
-    for (const VariableRange& range : table.ranges) {
+    for (const VariableRange& range : ranges) {
       out += fmt::format("${}$ & ${}$ & ${}$ \\\\\n", latex_variable(range.variable),
                          latex_number(format_number(range.min)),
                          latex_number(format_number(range.max)));
     }
     out += "\\hline\n\\end{tabular}\n";
+  };
+  if (!table.ranges.empty()) ranges_table(table.ranges);
+  for (const auto& [family, ranges] : table.family_ranges) {
+    out += fmt::format("% variable ranges over the ships with {}\n", family);
+    ranges_table(ranges);
   }
   return out;
 }

@@ -306,6 +306,26 @@ TEST(Regeneration, TableCarriesSettingsCountsAndRanges) {
     EXPECT_GE(r.samples[1].ranges[j].min, lo);
     EXPECT_LE(r.samples[1].ranges[j].max, hi);
   }
+  // The C_K regressions' 41 ships have their own ranges, over exactly the ships with C_K; the
+  // families fitted on all ships have none.
+  ASSERT_EQ(r.table.family_ranges.size(), 1u);
+  const std::vector<VariableRange>& ck = r.table.family_ranges.at("CK");
+  ASSERT_EQ(ck.size(), kVariableCount);
+  std::size_t narrower = 0;
+  for (std::size_t j = 0; j < kVariableCount; ++j) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const Ship& ship : r.dataset().ships.ships) {
+      if (ship.curve(Coefficient::kK).empty()) continue;
+      const double v = geometry_variables(r.dataset().ships.geometry(ship))[j];
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    EXPECT_EQ(ck[j].variable, kVariableNames[j]);
+    EXPECT_EQ(ck[j].min, lo) << kVariableNames[j];
+    EXPECT_EQ(ck[j].max, hi) << kVariableNames[j];
+    if (lo > r.table.ranges[j].min || hi < r.table.ranges[j].max) ++narrower;
+  }
+  EXPECT_GT(narrower, 0u);
 }
 
 // The table's in-sample standard error can be no smaller, ship by ship, than the least-squares

@@ -115,6 +115,10 @@ CoefficientTable random_table(std::mt19937_64& rng, bool with_metadata) {
       double b = random_double(rng);
       if (a > b) std::swap(a, b);
       t.ranges.push_back({std::string(kVariableNames[static_cast<std::size_t>(5 * k)]), a, b});
+      if (coin(rng)) {
+        t.family_ranges["CK"].push_back(
+            {std::string(kVariableNames[static_cast<std::size_t>(5 * k + 1)]), a, b});
+      }
     }
   }
   return t;
@@ -143,6 +147,15 @@ TEST(TableIo, JsonRoundTripIsBitExactOnRandomTablesWithMetadata) {
       EXPECT_EQ(back.ranges[k].variable, t.ranges[k].variable);
       EXPECT_TRUE(same_bits(back.ranges[k].min, t.ranges[k].min));
       EXPECT_TRUE(same_bits(back.ranges[k].max, t.ranges[k].max));
+    }
+    ASSERT_EQ(back.family_ranges.size(), t.family_ranges.size());
+    for (const auto& [family, ranges] : t.family_ranges) {
+      ASSERT_EQ(back.family_ranges.at(family).size(), ranges.size());
+      for (std::size_t k = 0; k < ranges.size(); ++k) {
+        EXPECT_EQ(back.family_ranges.at(family)[k].variable, ranges[k].variable);
+        EXPECT_TRUE(same_bits(back.family_ranges.at(family)[k].min, ranges[k].min));
+        EXPECT_TRUE(same_bits(back.family_ranges.at(family)[k].max, ranges[k].max));
+      }
     }
     if (::testing::Test::HasFailure()) break;
   }
@@ -328,6 +341,15 @@ TEST(TableIo, JsonLoaderErrors) {
       R"({"ranges": [{"variable": "B/L", "min": 2, "max": 1}],
           "entries": [{"coefficient": "K2", "term": 1, "variable": "B/L", "value": 1}]})");
   EXPECT_EQ(range.rfind("t.json: /ranges/0: min is above max", 0), 0u) << range;
+  const std::string family = message(
+      R"({"family_ranges": {"CZ": []},
+          "entries": [{"coefficient": "K2", "term": 1, "variable": "B/L", "value": 1}]})");
+  EXPECT_EQ(family.rfind("t.json: /family_ranges/CZ: the families are CX, CY, CN and CK", 0), 0u)
+      << family;
+  const std::string family_range = message(
+      R"({"family_ranges": {"CK": [{"variable": "B/L", "min": 2}]},
+          "entries": [{"coefficient": "K2", "term": 1, "variable": "B/L", "value": 1}]})");
+  EXPECT_NE(family_range.find("/family_ranges/CK/0"), std::string::npos) << family_range;
 }
 
 }  // namespace

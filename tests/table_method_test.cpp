@@ -174,6 +174,38 @@ TEST(TableMethod, WarnsForEachVariableOutsideTheSampleRange) {
   EXPECT_TRUE(method->provides()[Coefficient::kX]);
 }
 
+TEST(TableMethod, WarnsOfAnExtrapolationOfTheFamilyFittedOnFewerShips) {
+  // B/L = 0.16308 lies inside the table's range 0.1..0.2 but outside the range 0.17..0.2 of the
+  // ships with C_K, and the K1 series uses it; A_L/(L*B) is outside both and is named once, for
+  // the table; L/B = 6.13 is outside the table's range only (and inside 5..9 of C_K).
+  CoefficientTable t = small_table_with_ranges();
+  for (const TableEntry& e : read_table_csv_text("k.csv",
+                                                 "coefficient,term,variable,value\n"
+                                                 "K1,0,1,0.2\n"
+                                                 "K1,1,B/L,0.5\n")
+                                 .entries) {
+    t.entries.push_back(e);
+  }
+  t.family_ranges["CK"] = {VariableRange{"A_L/(L*B)", 0.6, 1.5}, VariableRange{"B/L", 0.17, 0.2},
+                           VariableRange{"L/B", 5.0, 9.0}, VariableRange{"A_T/L^2", 0.5, 0.6}};
+  const ShipTable ships = esso_osaka();
+  const auto warnings = make_table_method(t)->ship_warnings(ships, ships.ships[0]);
+  ASSERT_EQ(warnings.size(), 3u);
+  EXPECT_NE(warnings[0].find("A_L/(L*B) = 0.354"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[1].find("L/B = 6.13"), std::string::npos) << warnings[1];
+  EXPECT_NE(warnings[2].find("B/L = 0.163"), std::string::npos) << warnings[2];
+  EXPECT_NE(warnings[2].find("outside the range 0.17..0.2 of the ships with CK"), std::string::npos)
+      << warnings[2];
+  EXPECT_NE(warnings[2].find("(CK extrapolation)"), std::string::npos) << warnings[2];
+  // A_T/L^2 = 0.015 is outside 0.5..0.6 but no K series uses it: not named.
+  // Asked only about C_X and C_Y (a ship scored on them alone), the C_K warning goes.
+  const CoefficientMask xy{{true, true, false, false}};
+  EXPECT_EQ(make_table_method(t)->ship_warnings(ships, ships.ships[0], xy).size(), 2u);
+  // A family the table has no series of is not checked.
+  t.family_ranges["CN"] = {VariableRange{"B/L", 0.18, 0.2}};
+  EXPECT_EQ(make_table_method(t)->ship_warnings(ships, ships.ships[0]).size(), 3u);
+}
+
 TEST(TableMethod, SaysOnceThatTheShippedTableAllowsNoRangeCheck) {
   const ShipTable ships = esso_osaka();
   const auto method = make_table_method(builtin_table("fujiwara1998"));
