@@ -140,16 +140,34 @@ std::string gnuplot_script(const Figure& f) {
     }
   }
   s += "set grid\nset border lw 1\n";
-  const bool multi = f.panels.size() > 1;
+  const bool strip = !f.legend.empty();
+  const bool multi = f.panels.size() > 1 || strip;
+  const std::size_t columns = static_cast<std::size_t>(std::max(1, f.columns));
+  const std::size_t rows = (f.panels.size() + columns - 1) / columns;
+  // With a legend strip the panels are placed by hand: the strip (three lines of entries) at the
+  // bottom, the figure title at the top, the panels in between.
+  const double strip_height = strip ? 80.0 / std::max(f.height, 200) : 0.0;
+  const double title_height = strip ? 36.0 / std::max(f.height, 200) : 0.0;
   if (multi) {
-    const std::size_t columns = static_cast<std::size_t>(std::max(1, f.columns));
-    const std::size_t rows = (f.panels.size() + columns - 1) / columns;
-    s += fmt::format("set multiplot layout {},{} title {} noenhanced font ',13'\n", rows, columns,
-                     quoted(f.title));
+    if (strip) {
+      s += fmt::format("set multiplot title {} noenhanced font ',13'\n", quoted(f.title));
+    } else {
+      s += fmt::format("set multiplot layout {},{} title {} noenhanced font ',13'\n", rows, columns,
+                       quoted(f.title));
+    }
     s += "set lmargin 12\nset rmargin 4\n";  // aligned axes in every panel
   }
   for (std::size_t p = 0; p < f.panels.size(); ++p) {
     const PlotPanel& panel = f.panels[p];
+    if (strip) {
+      const double w = 1.0 / static_cast<double>(columns);
+      const double h = (1.0 - strip_height - title_height) / static_cast<double>(rows);
+      const std::size_t row = p / columns, column = p % columns;
+      s += fmt::format("set origin {},{}\nset size {},{}\n",
+                       format_number(w * static_cast<double>(column)),
+                       format_number(strip_height + h * static_cast<double>(rows - 1 - row)),
+                       format_number(w), format_number(h));
+    }
     const std::string title = multi ? panel.title : (panel.title.empty() ? f.title : panel.title);
     s += fmt::format("set title {}\n", quoted(title));
     s += fmt::format("set xlabel {}\nset ylabel {}\n", quoted(panel.xlabel), quoted(panel.ylabel));
@@ -181,6 +199,19 @@ std::string gnuplot_script(const Figure& f) {
       }
       s += fmt::format("$d{}_{} using 1:2 with {} {} title {} noenhanced", p, k, series.style,
                        series.options, quoted(series.title));
+    }
+    s += "\n";
+  }
+  if (strip) {
+    s += fmt::format(
+        "set origin 0,0\nset size 1,{}\nunset border\nunset tics\nunset xlabel\nunset ylabel\n"
+        "unset title\nunset grid\nunset xzeroaxis\nset lmargin 0\nset rmargin 0\nset tmargin 0\n"
+        "set bmargin 0\nset xrange [0:1]\nset yrange [0:1]\nset key center center horizontal box\n"
+        "plot NaN notitle",
+        format_number(strip_height));
+    for (const PlotSeries& entry : f.legend) {
+      s += fmt::format(", \\\n     keyentry with {} {} title {} noenhanced", entry.style,
+                       entry.options, quoted(entry.title));
     }
     s += "\n";
   }

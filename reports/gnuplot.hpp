@@ -53,6 +53,9 @@ struct Figure {
   std::vector<PlotPanel> panels;
   int width = 960, height = 600;  // pixels
   int columns = 1;                // panels per row of the multiplot layout
+  // One legend for the whole figure, in a strip under the panels (so that it covers no data):
+  // the entries' styles and titles (their data are not drawn there). Empty: none.
+  std::vector<PlotSeries> legend;
 };
 
 struct RenderedFigure {

@@ -357,7 +357,7 @@ Figure ship_figure(const DatasetValidation& v, std::size_t s) {
       ship.id, ship.type, L ? fmt::format(", L = {} m", number(*L)) : "");
   f.columns = 2;
   f.width = 1200;
-  f.height = 860;
+  f.height = 900;  // with the legend strip under the panels
   for (const Coefficient c : kAllCoefficients) {
     PlotPanel p;
     p.title = ship.has(c)
@@ -395,53 +395,20 @@ Figure ship_figure(const DatasetValidation& v, std::size_t s) {
     p.key = "off";
     f.panels.push_back(std::move(p));
   }
-  // One legend for the figure, where the curves leave room: under C_Y's hump about 90 degrees
-  // (C_Y is near 0 at 0 and 180 and largest in between for every ship type), else the first
-  // panel with data.
-  PlotPanel* legend = &f.panels[static_cast<std::size_t>(index_of(Coefficient::kY))];
-  if (!legend->series.empty()) {
-    legend->key = "bottom center";
-  } else {
-    legend = nullptr;
-    for (PlotPanel& p : f.panels) {
-      if (p.series.empty()) continue;
-      p.key = "top right";
-      legend = &p;
-      break;
-    }
-  }
-  if (legend == nullptr) return f;
-  // The legend lists every series of the figure: methods that do not give the legend panel's
-  // coefficient (e.g. fujiwara2005 has C_X only) get an entry without data.
-  std::vector<PlotSeries> entries;
+  // One legend for the figure, under the panels: every series title once, in the order they
+  // first appear.
   for (const PlotPanel& p : f.panels) {
     for (const PlotSeries& series : p.series) {
-      const bool listed = std::any_of(entries.begin(), entries.end(),
+      const bool listed = std::any_of(f.legend.begin(), f.legend.end(),
                                       [&](const PlotSeries& e) { return e.title == series.title; });
       if (listed) continue;
-      const bool in_legend_panel =
-          std::any_of(legend->series.begin(), legend->series.end(),
-                      [&](const PlotSeries& e) { return e.title == series.title; });
       PlotSeries entry = series;
-      if (!in_legend_panel) {
-        entry.x.clear();
-        entry.y.clear();
-        entry.key_only = true;
-      }
-      entries.push_back(std::move(entry));
+      entry.x.clear();
+      entry.y.clear();
+      entry.key_only = true;
+      f.legend.push_back(std::move(entry));
     }
   }
-  // Keep the legend panel's own series with their data, in the figure's order.
-  std::vector<PlotSeries> ordered;
-  for (PlotSeries& e : entries) {
-    if (!e.key_only) {
-      for (PlotSeries& own : legend->series) {
-        if (own.title == e.title) e = own;
-      }
-    }
-    ordered.push_back(std::move(e));
-  }
-  legend->series = std::move(ordered);
   return f;
 }
 

@@ -3,12 +3,14 @@
 #include "reports/gnuplot.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "datasets/error.hpp"
 
@@ -24,8 +26,12 @@ std::string read(const std::string& p) {
   return s.str();
 }
 
+// A directory of its own per test and process: ctest runs the tests of this file in parallel.
 struct TempDir {
-  fs::path path = fs::temp_directory_path() / "windcoef-gnuplot-test";
+  fs::path path = fs::temp_directory_path() /
+                  ("windcoef-gnuplot-test-" +
+                   std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                   "-" + std::to_string(::getpid()));
   TempDir() { fs::remove_all(path); }
   ~TempDir() { fs::remove_all(path); }
 };
@@ -122,6 +128,30 @@ TEST(Gnuplot, DrawsManyFiguresInMemory) {
   ASSERT_NE(first_log, std::string::npos);
   EXPECT_NE(gp.find("unset logscale", first_log), std::string::npos);
   EXPECT_TRUE(draw_figures({}).empty());
+}
+
+TEST(Gnuplot, LegendStripUnderThePanels) {
+  Figure f = small_figure();
+  f.columns = 2;
+  f.height = 800;
+  f.legend = {PlotSeries{"first method", {}, {}, "lines", "lw 2 lc rgb 'red'", true},
+              PlotSeries{"measured", {}, {}, "points", "pt 7", true}};
+  const std::string gp = gnuplot_script(f);
+  // The panels are placed by hand above an 80-pixel strip (0.1 of 800) and under the title
+  // (36 pixels): each of the one row's two panels is half wide and 1 - 0.1 - 0.045 high.
+  EXPECT_EQ(gp.find("layout"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set origin 0,0.1\nset size 0.5,0.855\n"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set origin 0.5,0.1\nset size 0.5,0.855\n"), std::string::npos) << gp;
+  // The strip: only key entries, after every panel.
+  const std::size_t strip = gp.find("set origin 0,0\nset size 1,0.1\n");
+  ASSERT_NE(strip, std::string::npos) << gp;
+  EXPECT_GT(strip, gp.find("title \"with a gap\""));
+  EXPECT_NE(gp.find("keyentry with lines lw 2 lc rgb 'red' title \"first method\"", strip),
+            std::string::npos);
+  EXPECT_NE(gp.find("keyentry with points pt 7 title \"measured\"", strip), std::string::npos);
+  const TempDir dir;
+  const RenderedFigure r = render_figure(f, dir.path.string(), "strip");
+  EXPECT_NE(read(r.svg).find("first method"), std::string::npos);
 }
 
 TEST(Gnuplot, ManyFiguresWithoutGnuplotIsTheSameClearError) {

@@ -13,24 +13,12 @@
 #include "roll/hull_json.hpp"
 #include "roll/stochastic_roll.hpp"
 #include "tables/builtin_tables.hpp"
+#include "temp_file.hpp"
 
 namespace windcoef::roll {
 namespace {
 
-// A file in the system's temp directory, removed afterwards.
-class TempFile {
- public:
-  TempFile(const std::string& name, const std::string& text)
-      : path_(
-            (std::filesystem::temp_directory_path() / ("windcoef-voyage-test-" + name)).string()) {
-    std::ofstream(path_) << text;
-  }
-  ~TempFile() { std::filesystem::remove(path_); }
-  [[nodiscard]] const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
+using testing::TempFile;
 
 TEST(VoyageApparentWind, VectorSumOfTrueWindAndShipVelocity) {
   // Calm: the ship's own speed from ahead.
