@@ -24,11 +24,11 @@ std::vector<double> voyage_speed_grid(double lo, double hi, double step) {
   return grid;
 }
 
-RollVarianceTable VoyageRollEstimator::build(const RollRaoModel& m, const ResponseDamping& d,
-                                             double phi_a_deg, const std::vector<double>& omega,
-                                             const std::vector<double>& alpha,
-                                             const std::vector<double>& speeds,
-                                             const SpectralGridChecks& checks) {
+RollVarianceTable voyage_variance_table(const RollRaoModel& m, const ResponseDamping& d,
+                                        double phi_a_deg, const std::vector<double>& omega,
+                                        const std::vector<double>& alpha,
+                                        const std::vector<double>& speeds,
+                                        const SpectralGridChecks& checks) {
   std::vector<RaoTable> raos;
   for (double v : speeds) {
     raos.push_back(roll_rao(m, DampingCurve(m, d, phi_a_deg, v), v, omega, alpha).table);
@@ -44,8 +44,8 @@ VoyageRollEstimator::VoyageRollEstimator(const RollRaoModel& m, const ResponseDa
                                          const std::vector<double>& alpha, double speed_min,
                                          double speed_max, double speed_step,
                                          const SpectralGridChecks& checks)
-    : table_(build(m, d, phi_a_deg, omega, alpha,
-                   voyage_speed_grid(speed_min, speed_max, speed_step), checks)) {}
+    : table_(voyage_variance_table(m, d, phi_a_deg, omega, alpha,
+                                   voyage_speed_grid(speed_min, speed_max, speed_step), checks)) {}
 
 RollVarianceResult VoyageRollEstimator::estimate(double H, double T, double theta_deg,
                                                  double speed) const {
@@ -125,15 +125,8 @@ const RollVarianceTable& StochasticVoyageEstimator::cell(std::size_t j, std::siz
       ++dropped_;
     }
     const double v = speeds_[s];
-    RollVarianceTableOptions o;
-    o.checks = checks_;
-    o.g = model_.options().env.g;
     c = std::make_unique<RollVarianceTable>(
-        std::vector<double>{v},
-        std::vector<RaoTable>{
-            roll_rao(model_, DampingCurve(model_, damping_, amplitudes_[j], v), v, omega_, alpha_)
-                .table},
-        o);
+        voyage_variance_table(model_, damping_, amplitudes_[j], omega_, alpha_, {v}, checks_));
     ++live_;
     if (progress_) {
       progress_(fmt::format(

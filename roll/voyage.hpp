@@ -102,13 +102,16 @@ class VoyageRollEstimator {
   [[nodiscard]] const RollVarianceTable& table() const { return table_; }
 
  private:
-  static RollVarianceTable build(const RollRaoModel& model, const ResponseDamping& damping,
-                                 double phi_a_deg, const std::vector<double>& omega,
-                                 const std::vector<double>& alpha_deg,
-                                 const std::vector<double>& speeds,
-                                 const SpectralGridChecks& checks);
   RollVarianceTable table_;
 };
+
+// The variance table of the ship's RAOs at the speeds, with the damping linearised at phi_a: what
+// both estimators store (the stochastic one a speed at a time).
+RollVarianceTable voyage_variance_table(const RollRaoModel& model, const ResponseDamping& damping,
+                                        double phi_a_deg, const std::vector<double>& omega,
+                                        const std::vector<double>& alpha_deg,
+                                        const std::vector<double>& speeds,
+                                        const SpectralGridChecks& checks);
 
 // The stochastic linearisation (stochastic_roll.hpp) from precomputed tables: the fleet-data path
 // of `roll voyage --stochastic`.
