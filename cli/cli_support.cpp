@@ -49,15 +49,31 @@ void print_notes(const std::vector<std::string>& notes) {
   for (const std::string& note : notes) fmt::print(stderr, "note: {}\n", note);
 }
 
-namespace {
-double angle_number(std::string_view text, std::string_view option) {
+double option_number(std::string_view text, std::string_view option) {
   const ParsedNumber parsed = parse_number(text);
   if (parsed.status != NumberStatus::kOk) {
     throw InputError(fmt::format("{}: {}", option, describe_number_problem(parsed, text)));
   }
   return parsed.value;
 }
-}  // namespace
+
+std::vector<std::string_view> split_list(std::string_view text) {
+  std::vector<std::string_view> parts;
+  std::size_t pos = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', pos);
+    parts.push_back(trim(text.substr(pos, comma == std::string_view::npos ? comma : comma - pos)));
+    if (comma == std::string_view::npos) break;
+    pos = comma + 1;
+  }
+  return parts;
+}
+
+std::vector<double> parse_numbers(std::string_view text, std::string_view option) {
+  std::vector<double> out;
+  for (const std::string_view part : split_list(text)) out.push_back(option_number(part, option));
+  return out;
+}
 
 std::vector<double> parse_grid(std::string_view text, std::string_view option, double lo,
                                double hi) {
@@ -68,7 +84,7 @@ std::vector<double> parse_grid(std::string_view text, std::string_view option, d
     const std::string_view part =
         text.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos);
     if (part.find(':') == std::string_view::npos) {
-      out.push_back(angle_number(part, option));
+      out.push_back(option_number(part, option));
     } else {
       std::vector<std::string_view> fields;
       std::size_t p = 0;
@@ -81,9 +97,9 @@ std::vector<double> parse_grid(std::string_view text, std::string_view option, d
       if (fields.size() != 3) {
         throw InputError(fmt::format("{}: '{}' is not start:stop:step", option, part));
       }
-      const double start = angle_number(fields[0], option);
-      const double stop = angle_number(fields[1], option);
-      const double step = angle_number(fields[2], option);
+      const double start = option_number(fields[0], option);
+      const double stop = option_number(fields[1], option);
+      const double step = option_number(fields[2], option);
       if (!(step > 0.0)) throw InputError(fmt::format("{}: the step must be > 0", option));
       if (stop < start) {
         throw InputError(fmt::format("{}: stop {} is below start {}", option, stop, start));

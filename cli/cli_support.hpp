@@ -21,6 +21,15 @@ void write_files_with_folders(const std::vector<std::pair<std::string, std::stri
 // Prints "note: ..." lines to standard error.
 void print_notes(const std::vector<std::string>& notes);
 
+// The number an option was given (blanks around it ignored); InputError "OPTION: problem".
+double option_number(std::string_view text, std::string_view option);
+
+// The comma-separated parts of an option's text, each trimmed of blanks.
+std::vector<std::string_view> split_list(std::string_view text);
+
+// A comma-separated list of numbers, e.g. "5,10,15,20"; InputError naming the option.
+std::vector<double> parse_numbers(std::string_view text, std::string_view option);
+
 // Parses an angle grid "start:stop:step" (inclusive of stop when it falls on the grid, e.g.
 // "0:360:10" gives 0, 10, ..., 360) or a comma-separated list "0,45,90". InputError naming the
 // option on malformed text, a non-positive step or angles outside 0..360.

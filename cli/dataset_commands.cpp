@@ -40,26 +40,6 @@ struct FleetCommandOptions {
   bool details = false;
 };
 
-std::vector<std::string_view> split_list(std::string_view text) {
-  std::vector<std::string_view> parts;
-  std::size_t pos = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', pos);
-    parts.push_back(trim(text.substr(pos, comma == std::string_view::npos ? comma : comma - pos)));
-    if (comma == std::string_view::npos) break;
-    pos = comma + 1;
-  }
-  return parts;
-}
-
-double option_number(std::string_view text, std::string_view option) {
-  const ParsedNumber parsed = parse_number(text);
-  if (parsed.status != NumberStatus::kOk) {
-    throw InputError(fmt::format("{}: {}", option, describe_number_problem(parsed, text)));
-  }
-  return parsed.value;
-}
-
 // "0.005" (every coefficient) and/or "CX=0.01,CK=0.02" (one coefficient each).
 std::array<double, 4> parse_noise(std::string_view text) {
   std::array<double, 4> sd;

@@ -114,24 +114,6 @@ struct DecayCli {
   std::string out = "-";
 };
 
-std::vector<double> parse_list(const std::string& text, const char* option) {
-  std::vector<double> out;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    const std::size_t comma = text.find(',', pos);
-    const std::string part =
-        text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-    const ParsedNumber p = parse_number(part);
-    if (p.status != NumberStatus::kOk) {
-      throw InputError(fmt::format("{}: {}", option, describe_number_problem(p, part)));
-    }
-    out.push_back(p.value);
-    if (comma == std::string::npos) break;
-    pos = comma + 1;
-  }
-  return out;
-}
-
 void run_decay(const DecayCli& c) {
   const DecaySeries series = read_decay_series(c.series, c.time_column, c.roll_column);
   DecayAnalysisOptions ao;
@@ -156,7 +138,7 @@ void run_decay(const DecayCli& c) {
     m.B = c.breadth.value_or(0.0);
     if (c.kxx) m.dry_inertia = m.env.rho * m.displacement_m3 * *c.kxx * *c.kxx;
     if (c.inertia) m.dry_inertia = *c.inertia;
-    m.amplitudes_deg = parse_list(c.amplitudes, "--amplitudes");
+    m.amplitudes_deg = parse_numbers(c.amplitudes, "--amplitudes");
     report.mass = m;
   }
   write_output(c.out, c.json ? decay_report_json(report) : decay_report_text(report));
