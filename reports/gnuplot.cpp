@@ -23,11 +23,7 @@ extern char** environ;
 
 namespace windcoef::reports {
 
-namespace {
-
-namespace fs = std::filesystem;
-
-std::string quoted(const std::string& text) {
+std::string gnuplot_string(std::string_view text) {
   std::string out = "\"";
   for (char c : text) {
     if (c == '"' || c == '\\') out += '\\';
@@ -35,6 +31,10 @@ std::string quoted(const std::string& text) {
   }
   return out + "\"";
 }
+
+namespace {
+
+namespace fs = std::filesystem;
 
 std::string read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -150,10 +150,10 @@ std::string gnuplot_script(const Figure& f) {
   const double title_height = strip ? 36.0 / std::max(f.height, 200) : 0.0;
   if (multi) {
     if (strip) {
-      s += fmt::format("set multiplot title {} noenhanced font ',13'\n", quoted(f.title));
+      s += fmt::format("set multiplot title {} noenhanced font ',13'\n", gnuplot_string(f.title));
     } else {
       s += fmt::format("set multiplot layout {},{} title {} noenhanced font ',13'\n", rows, columns,
-                       quoted(f.title));
+                       gnuplot_string(f.title));
     }
     s += "set lmargin 12\nset rmargin 4\n";  // aligned axes in every panel
   }
@@ -169,8 +169,9 @@ std::string gnuplot_script(const Figure& f) {
                        format_number(w), format_number(h));
     }
     const std::string title = multi ? panel.title : (panel.title.empty() ? f.title : panel.title);
-    s += fmt::format("set title {}\n", quoted(title));
-    s += fmt::format("set xlabel {}\nset ylabel {}\n", quoted(panel.xlabel), quoted(panel.ylabel));
+    s += fmt::format("set title {}\n", gnuplot_string(title));
+    s += fmt::format("set xlabel {}\nset ylabel {}\n", gnuplot_string(panel.xlabel),
+                     gnuplot_string(panel.ylabel));
     s += panel.xrange ? fmt::format("set xrange [{}:{}]\n", format_number(panel.xrange->first),
                                     format_number(panel.xrange->second))
                       : "set xrange [*:*]\n";
@@ -194,11 +195,11 @@ std::string gnuplot_script(const Figure& f) {
       if (k > 0) s += ", \\\n     ";
       if (series.key_only) {
         s += fmt::format("keyentry with {} {} title {} noenhanced", series.style, series.options,
-                         quoted(series.title));
+                         gnuplot_string(series.title));
         continue;
       }
       s += fmt::format("$d{}_{} using 1:2 with {} {} title {} noenhanced", p, k, series.style,
-                       series.options, quoted(series.title));
+                       series.options, gnuplot_string(series.title));
     }
     s += "\n";
   }
@@ -211,7 +212,7 @@ std::string gnuplot_script(const Figure& f) {
         format_number(strip_height));
     for (const PlotSeries& entry : f.legend) {
       s += fmt::format(", \\\n     keyentry with {} {} title {} noenhanced", entry.style,
-                       entry.options, quoted(entry.title));
+                       entry.options, gnuplot_string(entry.title));
     }
     s += "\n";
   }
@@ -243,8 +244,8 @@ std::vector<DrawnFigure> draw_figures(const std::vector<Figure>& figures) {
       drivers[t] +=
           "reset\n" +
           fmt::format(fmt::runtime(terminals[t].setup), figures[i].width, figures[i].height) +
-          "\nset output " + quoted(image.string()) + "\nload " + quoted(body.string()) +
-          "\nunset output\n";
+          "\nset output " + gnuplot_string(image.string()) + "\nload " +
+          gnuplot_string(body.string()) + "\nunset output\n";
     }
   }
   std::vector<GnuplotRun> runs;

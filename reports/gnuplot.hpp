@@ -25,6 +25,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -76,6 +77,9 @@ std::vector<DrawnFigure> draw_figures(const std::vector<Figure>& figures);
 
 // The gnuplot script of a figure without terminal and output (what STEM.gp holds).
 std::string gnuplot_script(const Figure& figure);
+
+// A gnuplot string literal: the text in double quotes, with " and \ escaped.
+std::string gnuplot_string(std::string_view text);
 
 // The program render_figure runs.
 std::string gnuplot_program();

@@ -18,6 +18,7 @@ namespace windcoef {
 namespace {
 
 using reports::Figure;
+using reports::gnuplot_string;
 using reports::PlotPanel;
 using reports::PlotSeries;
 
@@ -26,15 +27,6 @@ constexpr std::array<const char*, 8> kPalette = {"#1f77b4", "#ff7f0e", "#2ca02c"
                                                  "#d62728", "#e377c2", "#8c564b", "#17becf"};
 const char* colour(std::size_t method) { return kPalette[method % kPalette.size()]; }
 constexpr std::array<int, 8> kPointTypes = {7, 5, 9, 11, 13, 15, 4, 6};
-
-std::string gp_string(std::string_view text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 
 bool is_loo(const std::string& name) { return name.find("leave-one-out") != std::string::npos; }
 
@@ -166,9 +158,10 @@ PlotPanel bar_panel(
       lo = std::min(lo, gs->mean_standard_error);
       hi = std::max(hi, gs->mean_standard_error);
       if (value_labels) {
-        p.commands.push_back(fmt::format("set label {} at {},{} left rotate by 90 font ',9'",
-                                         gp_string(fmt::format("{:.3g}", gs->mean_standard_error)),
-                                         number(x), number(gs->mean_standard_error * 1.12)));
+        p.commands.push_back(
+            fmt::format("set label {} at {},{} left rotate by 90 font ',9'",
+                        gnuplot_string(fmt::format("{:.3g}", gs->mean_standard_error)), number(x),
+                        number(gs->mean_standard_error * 1.12)));
       }
     }
     p.series.push_back(std::move(s));
@@ -193,7 +186,7 @@ Figure mean_error_figure(const DatasetValidation& v) {
   const std::vector<std::size_t> methods = scored_methods(r);
   const std::vector<Coefficient> coefficients = measured_coefficients(v.dataset());
   std::vector<std::string> ticks;
-  for (const Coefficient c : coefficients) ticks.push_back(gp_string(symbol(c)));
+  for (const Coefficient c : coefficients) ticks.push_back(gnuplot_string(symbol(c)));
   PlotPanel p = bar_panel(
       r, methods, ticks, true,
       [&](std::size_t m, std::size_t g) { return find_group(r, m, "all", "all", coefficients[g]); },
@@ -204,7 +197,7 @@ Figure mean_error_figure(const DatasetValidation& v) {
     p.commands.push_back(
         fmt::format("set label {} at graph 0.5, graph 0.80 center font ',10' "
                     "noenhanced",
-                    gp_string(missing)));
+                    gnuplot_string(missing)));
   }
   Figure f;
   f.title = fmt::format(
@@ -230,7 +223,7 @@ Figure group_error_figure(const DatasetValidation& v, const std::string& groupin
   std::vector<std::string> ticks;
   for (const std::string& g : groups) {
     // A literal "\n" inside the gnuplot string breaks the tick label into two lines.
-    std::string label = gp_string(g.empty() ? std::string("(none)") : g);
+    std::string label = gnuplot_string(g.empty() ? std::string("(none)") : g);
     label.pop_back();
     ticks.push_back(label + fmt::format("\\n({})\"", count[g]));
   }
@@ -267,7 +260,7 @@ Figure ratio_figure(const DatasetValidation& v) {
 
   std::string tics = "set xtics (";
   for (std::size_t i = 0; i < r.ship_order.size(); ++i) {
-    tics += fmt::format("{}{} {}", i ? ", " : "", gp_string(ships[r.ship_order[i]].id), i + 1);
+    tics += fmt::format("{}{} {}", i ? ", " : "", gnuplot_string(ships[r.ship_order[i]].id), i + 1);
   }
   tics += ") rotate by 90 right font ',8' scale 0.5 noenhanced";
   // Type boundaries and names.
@@ -281,7 +274,7 @@ Figure ratio_figure(const DatasetValidation& v) {
       type_commands.push_back(
           fmt::format("set label {} at {}, graph 0.06 center font ',10' "
                       "noenhanced front",
-                      gp_string(ships[r.ship_order[start]].type), number(mid)));
+                      gnuplot_string(ships[r.ship_order[start]].type), number(mid)));
       if (i < r.ship_order.size()) {
         type_commands.push_back(fmt::format(
             "set arrow from {}, graph 0 to {}, graph 1 nohead dt 2 lc rgb 'gray40' lw 1",
