@@ -45,6 +45,16 @@ void write_files_with_folders(const std::vector<std::pair<std::string, std::stri
   }
 }
 
+void add_report_files(const std::string& root, std::vector<ReportFile> report,
+                      std::vector<std::pair<std::string, std::string>>& files,
+                      std::set<std::string>& folders) {
+  for (ReportFile& f : report) {
+    const std::filesystem::path path = std::filesystem::path(root) / f.name;
+    folders.insert(path.parent_path().string());
+    files.emplace_back(path.string(), std::move(f.contents));
+  }
+}
+
 void print_notes(const std::vector<std::string>& notes) {
   for (const std::string& note : notes) fmt::print(stderr, "note: {}\n", note);
 }

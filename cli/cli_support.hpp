@@ -1,10 +1,13 @@
 // Small helpers shared by the command implementations: output files, angle grids, notes.
 #pragma once
 
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "reports/regeneration_report.hpp"
 
 namespace windcoef::cli {
 
@@ -17,6 +20,12 @@ void write_output(const std::string& path, std::string_view contents);
 // is rethrown, so a failed report leaves no empty folder behind.
 void write_files_with_folders(const std::vector<std::pair<std::string, std::string>>& files,
                               const std::vector<std::string>& folders);
+
+// Appends the files of a report, placed under `root`, to `files`, and the folders they go in to
+// `folders` (for write_files_with_folders).
+void add_report_files(const std::string& root, std::vector<ReportFile> report,
+                      std::vector<std::pair<std::string, std::string>>& files,
+                      std::set<std::string>& folders);
 
 // Prints "note: ..." lines to standard error.
 void print_notes(const std::vector<std::string>& notes);

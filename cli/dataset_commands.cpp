@@ -179,8 +179,7 @@ void run_correct(const CorrectOptions& o) {
   if (fs::exists(profiles)) {
     files.emplace_back((out / "profiles.csv").string(), read_whole_file(profiles));
   }
-  ensure_directory(o.out);
-  write_files_atomically(files);
+  write_files_with_folders(files, {o.out});
 
   fmt::print("{}: {} ships\n\n{}", dataset.name, dataset.ships.ships.size(),
              corrections_text(result, dataset));

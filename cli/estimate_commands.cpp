@@ -265,9 +265,7 @@ void run_validate(const ValidateCommand& o) {
   const fs::path root(o.out);
   std::vector<std::pair<std::string, std::string>> files;
   std::set<std::string> folders = {root.string()};
-  for (ReportFile& f : report.files) {
-    files.emplace_back((root / f.name).string(), std::move(f.contents));
-  }
+  add_report_files(o.out, std::move(report.files), files, folders);
   for (std::size_t i = 0; i < drawn.size(); ++i) {
     const fs::path stem = root / report.figure_stems[i];
     folders.insert(stem.parent_path().string());

@@ -237,11 +237,7 @@ void run_fit(const FitCliOptions& o) {
       report.comparison = &*comparison;
     }
     std::set<std::string> report_folders;
-    for (ReportFile& f : regeneration_report(result, report)) {
-      const fs::path path = fs::path(o.report) / f.name;
-      report_folders.insert(path.parent_path().string());
-      files.emplace_back(path.string(), std::move(f.contents));
-    }
+    add_report_files(o.report, regeneration_report(result, report), files, report_folders);
     folders.assign(report_folders.begin(), report_folders.end());
   }
   write_files_with_folders(files, folders);
