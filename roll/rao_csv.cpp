@@ -64,7 +64,7 @@ RaoTable parse(const std::string& name, const std::string& text) {
     if (!(omega > 0.0)) csv.fail(c_omega, "the wave frequency must be > 0 rad/s");
     if (alpha < 0.0 || alpha > 360.0) csv.fail(c_alpha, "the direction must be within 0..360");
     if (rao < 0.0) csv.fail(c_rao, "an amplitude ratio cannot be negative");
-    const double folded = alpha == 360.0 ? 0.0 : (alpha > 180.0 ? 360.0 - alpha : alpha);
+    const double folded = fold_direction(alpha);
     const auto [seen, fresh] = given.emplace(std::pair{omega, alpha}, csv.line());
     if (!fresh) {
       csv.fail(c_alpha, fmt::format("omega = {}, alpha = {} is given twice (line {})", omega, alpha,

@@ -45,10 +45,11 @@ void validate_grids(const RollRaoModel& m, const std::vector<double>& omega,
 }
 
 // rao = C44 |Gamma| / |C44 - (I + A) omega_e^2 + i |omega_e| B44|
-double response(const RollRaoModel& m, double gamma, double omega_e, double b44) {
-  const double w = std::abs(omega_e);
-  const cd z(m.C44() - m.total_inertia(w) * w * w, w * b44);
-  return m.C44() * gamma / std::abs(z);
+// (I + A is the point's, m.total_inertia(|omega_e|), computed once per point.)
+double response(const RollRaoModel& m, const RaoPoint& p, double b44) {
+  const double w = std::abs(p.omega_e);
+  const cd z(m.C44() - p.total_inertia * w * w, w * b44);
+  return m.C44() * p.gamma / std::abs(z);
 }
 
 template <class PointFn>
@@ -156,11 +157,6 @@ RollRaoModel::RollRaoModel(const Hull& hull, const RollRaoModelOptions& o)
 
 double RollRaoModel::natural_period() const { return kTwoPi / omega_phi_; }
 
-double RollRaoModel::dry_inertia() const {
-  if (options_.inertia.kind == RollInertia::Kind::kDryRadius) return dry_inertia_;
-  return constant_inertia_ - strip_.added_inertia(omega_phi_);
-}
-
 double RollRaoModel::total_inertia(double omega_e) const {
   if (options_.inertia.kind == RollInertia::Kind::kDryRadius) {
     return dry_inertia_ + strip_.added_inertia(std::abs(omega_e));
@@ -188,7 +184,7 @@ RaoResult roll_rao(const RollRaoModel& m, const DampingCurve& curve, double spee
   RaoResult r = build(m, speed, omega, alpha, [&](RaoPoint& p, double) {
     p.B44 = curve(p.omega_e);
     p.phi_a_deg = curve.phi_a_deg();
-    p.rao = response(m, p.gamma, p.omega_e, p.B44);
+    p.rao = response(m, p, p.B44);
   });
   return r;
 }
@@ -207,8 +203,7 @@ RaoResult roll_rao(const RollRaoModel& m, const ResponseDamping& d, const RaoOpt
   r = build(m, o.speed, o.omega, o.alpha_deg, [&](RaoPoint& p, double) {
     // phi = rao(B44(phi)) * slope: f(phi) = rao(phi) slope - phi is decreasing in phi.
     auto f = [&](double phi) {
-      return response(m, p.gamma, p.omega_e, response_damping(m, d, p.omega_e, phi, o.speed)) *
-                 o.wave_slope_deg -
+      return response(m, p, response_damping(m, d, p.omega_e, phi, o.speed)) * o.wave_slope_deg -
              phi;
     };
     const double lo = kMinLinearisationAmplitudeDeg;
@@ -223,7 +218,7 @@ RaoResult roll_rao(const RollRaoModel& m, const ResponseDamping& d, const RaoOpt
     }
     p.phi_a_deg = phi;
     p.B44 = response_damping(m, d, p.omega_e, phi, o.speed);
-    p.rao = response(m, p.gamma, p.omega_e, p.B44);
+    p.rao = response(m, p, p.B44);
   });
   if (unconverged > 0) {
     throw ProblemError(

@@ -94,7 +94,6 @@ class RollRaoModel {
   [[nodiscard]] double GM() const { return gm_; }
   [[nodiscard]] double natural_frequency() const { return omega_phi_; }
   [[nodiscard]] double natural_period() const;
-  [[nodiscard]] double dry_inertia() const;  // kg m^2; for (a) I + A at omega_phi minus A44 there
   // I + A44 at the roll frequency |omega_e|.
   [[nodiscard]] double total_inertia(double omega_e) const;
   [[nodiscard]] std::string inertia_description() const;
