@@ -17,9 +17,7 @@ BilgeKeelSection bilge_keel_section(double B, double d, double S, double og_down
   if (!(B > 0.0) || !(d > 0.0) || !(S > 0.0) || !(phi_a > 0.0)) return out;
   const double H0 = B / (2.0 * d);
   const double sigma = S / (B * d);
-  const double R0 =
-      sigma > 1.0 ? std::min(d, B / 2.0) : 2.0 * d * std::sqrt(H0 * (1.0 - sigma) / (4.0 - kPi));
-  const double R = std::min({R0, d, B / 2.0});
+  const double R = bilge_radius(B, d, S);
   out.R = R;
   const double m1 = R / d;
   const double k45 = 1.0 - 1.0 / std::sqrt(2.0);

@@ -29,9 +29,7 @@ EddySection eddy_section(const EddySectionInput& in) {
     const double s = std::sin(kPi * sigma);
     f2 = 0.5 * (1.0 - std::cos(kPi * sigma)) - 1.5 * (1.0 - std::exp(-5.0 * (1.0 - sigma))) * s * s;
   }
-  const double R0 =
-      sigma > 1.0 ? std::min(d, B / 2.0) : 2.0 * d * std::sqrt(H0 * (1.0 - sigma) / (4.0 - kPi));
-  const double R = std::min({R0, d, B / 2.0});
+  const double R = bilge_radius(B, d, S);
   const double fr = f1 * R / d;
   const double bracket = (1.0 - fr) * (1.0 + og / d - fr) + f2 * (H0 - fr) * (H0 - fr);
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "datasets/error.hpp"
 #include "roll/lewis_form.hpp"
@@ -128,6 +129,15 @@ HullParticulars hull_particulars(const Hull& h) {
   const HullStation mid = hull_section_at(h, 0.0);
   p.Cm = (mid.B > 0.0 && mid.d > 0.0) ? mid.S / (mid.B * mid.d) : 0.0;
   return p;
+}
+
+double bilge_radius(double B, double d, double S) {
+  const double H0 = B / (2.0 * d);
+  const double sigma = S / (B * d);
+  const double R0 = sigma > 1.0
+                        ? std::min(d, B / 2.0)
+                        : 2.0 * d * std::sqrt(H0 * (1.0 - sigma) / (4.0 - std::numbers::pi));
+  return std::min({R0, d, B / 2.0});
 }
 
 }  // namespace windcoef::roll

@@ -84,4 +84,9 @@ struct StationLewisForm {
 };
 StationLewisForm station_lewis_form(const HullStation& station);
 
+// The bilge radius R of a section of breadth B, draught d and area S > 0 (eqs. A.9, A.10):
+// R0 = 2 d sqrt(H0 (1 - sigma) / (4 - pi)) for sigma = S/(B d) <= 1, else min(d, B/2), and
+// R = min(R0, d, B/2), with H0 = B/(2 d). Used by the eddy and the bilge-keel components.
+double bilge_radius(double B, double d, double S);
+
 }  // namespace windcoef::roll
