@@ -111,7 +111,7 @@ TEST(BlockModel, IsherwoodInputsOfABoxShipByHand) {
       {BlockKind::kDeckCargo, "crane 2", 5, 9, 5, 15, 3},
       {BlockKind::kDeckCargo, "crane 3", 30, 34, 5, 15, 3},
   };
-  const IsherwoodExtras e = isherwood_extras_from_blocks(blocks);
+  const IsherwoodExtras e = isherwood_extras_from_blocks(blocks, geometry_from_blocks(blocks));
   // S: the hull without the waterline (100 + 5 + 5), and each of the bridge and the three
   // cranes adds its two 10 m sides; the slender mast does not count.
   EXPECT_NEAR(e.S, 110.0 + 4 * 20.0, kTolerance);

@@ -107,8 +107,8 @@ double union_perimeter(const std::vector<Rectangle>& rects, double v_skip) {
   return perimeter;
 }
 
-IsherwoodExtras isherwood_extras_from_blocks(const std::vector<Block>& blocks) {
-  const ShipGeometry g = geometry_from_blocks(blocks);  // validates the blocks
+IsherwoodExtras isherwood_extras_from_blocks(const std::vector<Block>& blocks,
+                                             const ShipGeometry& g) {
   std::vector<Rectangle> solid, superstructure;
   double x_max = blocks.front().x_fore;
   struct Range {

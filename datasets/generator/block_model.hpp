@@ -72,7 +72,9 @@ struct IsherwoodExtras {
   double M = 0.0;
   double A_SS = 0.0;
 };
-IsherwoodExtras isherwood_extras_from_blocks(const std::vector<Block>& blocks);
+// `geometry` is geometry_from_blocks(blocks) (which validates the blocks), not rounded.
+IsherwoodExtras isherwood_extras_from_blocks(const std::vector<Block>& blocks,
+                                             const ShipGeometry& geometry);
 
 // The geometry of Fig. 1 from the blocks, as defined above. The blocks must include at least one
 // hull and one superstructure block, all with positive extents (ProblemError otherwise, naming the

@@ -212,8 +212,9 @@ Fleet generate_fleet(const FleetOptions& options) {
 
       SeededRandom geometry_rng = SeededRandom::stream(options.seed, 1 + slot, kGeometryStream);
       ship.blocks = design_ship(k.kind, geometry_rng);
-      ship.geometry = rounded(geometry_from_blocks(ship.blocks));
-      ship.isherwood = isherwood_extras_from_blocks(ship.blocks);
+      const ShipGeometry exact = geometry_from_blocks(ship.blocks);
+      ship.geometry = rounded(exact);
+      ship.isherwood = isherwood_extras_from_blocks(ship.blocks, exact);
       for (double* v : {&ship.isherwood.S, &ship.isherwood.C_bow, &ship.isherwood.A_SS}) {
         *v = round_centi(*v);
       }
