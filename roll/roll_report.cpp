@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "roll/equivalent_damping.hpp"
 
@@ -79,14 +80,17 @@ std::string decay_report_json(const DecayReport& r) {
       j["added_inertia_kg_m2"] = k.total_inertia() - *m.dry_inertia;
     }
     ordered_json at = ordered_json::array();
+    std::optional<QuadraticDamping> fitted;  // B1, B2 of the whole-series fit
+    if (r.fit) {
+      const QuadraticDampingEstimate f = quadratic_damping_from_fit(*r.fit, m.C44);
+      fitted = QuadraticDamping{f.B1.value, f.B2.value};
+    }
     for (double phi : m.amplitudes_deg) {
       const double b44 = equivalent_linear_damping(p.ab, k, phi);
       ordered_json e{{"phi_a_deg", phi}, {"B44_Nms", b44}};
       if (m.B > 0.0) e["B44_hat"] = nondimensional_damping(b44, m.displacement_m3, m.B, m.env);
-      if (r.fit) {
-        const QuadraticDampingEstimate f = quadratic_damping_from_fit(*r.fit, m.C44);
-        e["B44_ode_fit_Nms"] = equivalent_linear_damping(QuadraticDamping{f.B1.value, f.B2.value},
-                                                         r.fit->omega0.value, phi);
+      if (fitted) {
+        e["B44_ode_fit_Nms"] = equivalent_linear_damping(*fitted, r.fit->omega0.value, phi);
       }
       at.push_back(e);
     }
