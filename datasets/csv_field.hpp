@@ -1,5 +1,6 @@
 // Writing a text field of a CSV row: quoted (RFC 4180, '"' doubled) when it holds a comma, a
-// quote or a line break, as is otherwise, so that the project's readers (csv_reader.hpp) read
+// quote or a line break, or starts with '#' (which would start a comment line) or a blank
+// (which the reader trims), as is otherwise, so that the project's readers (csv_reader.hpp) read
 // back the same text.
 #pragma once
 
@@ -8,8 +9,13 @@
 
 namespace windcoef {
 
+inline bool csv_needs_quotes(std::string_view text) {
+  return text.find_first_of(",\"\n\r") != std::string_view::npos ||
+         (!text.empty() && (text.front() == '#' || text.front() == ' ' || text.front() == '\t'));
+}
+
 inline void append_csv_field(std::string& out, std::string_view text) {
-  if (text.find_first_of(",\"\n\r") == std::string_view::npos) {
+  if (!csv_needs_quotes(text)) {
     out += text;
     return;
   }

@@ -5,21 +5,14 @@
 #include <map>
 #include <optional>
 
+#include "datasets/csv_field.hpp"
 #include "datasets/number_text.hpp"
 
 namespace windcoef {
 
 std::string csv_field(std::string_view text) {
-  const bool needs_quotes =
-      text.find_first_of(",\"") != std::string_view::npos ||
-      (!text.empty() && (text.front() == '#' || text.front() == ' ' || text.front() == '\t'));
-  if (!needs_quotes) return std::string(text);
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  out += '"';
+  std::string out;
+  append_csv_field(out, text);
   return out;
 }
 

@@ -9,6 +9,7 @@
 
 #include "datasets/angle.hpp"
 #include "datasets/atomic_output.hpp"
+#include "datasets/csv_field.hpp"
 #include "datasets/csv_reader.hpp"
 #include "datasets/error.hpp"
 #include "datasets/fixed_decimals.hpp"
@@ -92,10 +93,10 @@ class RowBuffer {
   std::size_t size_ = 0;
 };
 
-// The time as written to CSV, at `out` (room for 2 |text| + 2): as it is, or quoted when it holds
-// a comma or a quote (which only a row with quotes can have).
+// The time as written to CSV, at `out` (room for 2 |text| + 2): as it is, or quoted when
+// csv_needs_quotes says so (which only a cell that was quoted in the input can need).
 char* write_time_field(char* out, std::string_view text, bool may_need_quotes) {
-  const bool plain = !may_need_quotes || text.find_first_of(",\"") == std::string_view::npos;
+  const bool plain = !may_need_quotes || !csv_needs_quotes(text);
   if (plain) return std::copy(text.begin(), text.end(), out);
   *out++ = '"';
   for (char ch : text) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_runner.hpp"
+#include "datasets/csv_field.hpp"
 #include "datasets/csv_reader.hpp"
 
 namespace windcoef {
@@ -22,6 +23,23 @@ TEST(DatasetWriter, QuotesOnlyWhatNeedsIt) {
   ASSERT_TRUE(csv.next());
   EXPECT_EQ(csv.field(0), "x, \"y\"");
   EXPECT_EQ(csv.field(1), "#1");
+}
+
+TEST(DatasetWriter, EveryWriterQuotesByTheSameRule) {
+  // append_csv_field (report and heel writers) and csv_field (dataset writer) are one rule: a
+  // leading '#' or blank, a comma, a quote or a line break is quoted.
+  for (const std::string text : {"#1", " lead", "\ttab", "a,b", "q\"", "two\nlines", "plain"}) {
+    std::string appended;
+    append_csv_field(appended, text);
+    EXPECT_EQ(appended, csv_field(text)) << text;
+    EXPECT_EQ(csv_needs_quotes(text), text != "plain") << text;
+  }
+  std::string row;
+  append_csv_field(row, "#7");
+  row += ",x\n";
+  CsvReader csv("mem.csv", "id,v\n" + row);
+  ASSERT_TRUE(csv.next());
+  EXPECT_EQ(csv.field(0), "#7");
 }
 
 TEST(DatasetWriter, DatasetRoundTripsBitForBit) {
