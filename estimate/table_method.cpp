@@ -11,48 +11,6 @@
 
 namespace windcoef {
 
-std::vector<RangeViolation> range_violations(const CoefficientTable& table,
-                                             const GeometryVariables& vars,
-                                             const CoefficientMask& families) {
-  std::vector<RangeViolation> out;
-  // Outside `ranges`, those of `family` ("" = all entries); a variable already outside the
-  // table's ranges is not named again for a family.
-  auto check = [&](const std::vector<VariableRange>& ranges, const std::string& family) {
-    for (const VariableRange& range : ranges) {
-      const auto index = variable_index(range.variable);
-      if (!index) {
-        throw InputError(fmt::format("table '{}': the sample range names the unknown variable '{}'",
-                                     table.name, range.variable));
-      }
-      const double value = vars[*index];
-      if (value >= range.min && value <= range.max) continue;
-      if (!family.empty() && std::any_of(out.begin(), out.end(), [&](const RangeViolation& v) {
-            return v.family.empty() && v.variable == range.variable;
-          })) {
-        continue;
-      }
-      const bool used =
-          std::any_of(table.entries.begin(), table.entries.end(), [&](const TableEntry& e) {
-            return e.index == index &&
-                   (family.empty() || column_name(e.series.coefficient) == family);
-          });
-      if (!family.empty() && !used) continue;  // only what that family's series depend on
-      out.push_back(RangeViolation{range.variable, value, range.min, range.max, used, family});
-    }
-  };
-  check(table.ranges, "");
-  for (const auto& [family, ranges] : table.family_ranges) {
-    const bool present = std::any_of(
-        table.entries.begin(), table.entries.end(),
-        [&](const TableEntry& e) { return column_name(e.series.coefficient) == family; });
-    const bool wanted =
-        std::any_of(kAllCoefficients.begin(), kAllCoefficients.end(),
-                    [&](Coefficient c) { return families[c] && column_name(c) == family; });
-    if (present && wanted) check(ranges, family);
-  }
-  return out;
-}
-
 std::string describe_range_violation(const std::string& ship_id, const std::string& table_name,
                                      const RangeViolation& v) {
   if (!v.family.empty()) {
@@ -157,7 +115,7 @@ class TableMethod final : public WindCoefficientMethod {
     std::vector<std::string> out;
     if (table_.ranges.empty() || !missing_inputs(ships, ship).empty()) return out;
     for (const RangeViolation& v :
-         range_violations(table_, geometry_variables(ships.geometry(ship)), wanted)) {
+         range_violations(table_, geometry_variables(ships.geometry(ship)), wanted.has)) {
       out.push_back(describe_range_violation(ship.id, table_.name, v));
     }
     return out;

@@ -28,24 +28,6 @@
 
 namespace windcoef {
 
-// One variable of a ship outside the table's sample range.
-struct RangeViolation {
-  std::string variable;
-  double value = 0.0;
-  double min = 0.0;
-  double max = 0.0;
-  bool used_by_table = true;  // whether any table entry (of the family, if any) uses the variable
-  std::string family;         // "" for the table's ranges, else e.g. "CK" (its family's ranges)
-};
-
-// The variables of `vars` outside the table's stored ranges (empty when the table has none),
-// then those inside them but outside a family's own ranges (CoefficientTable::family_ranges, of a
-// family the table has and `families` holds) that the family's series use, with `family` set.
-// InputError for a range that names an unknown variable.
-std::vector<RangeViolation> range_violations(
-    const CoefficientTable& table, const GeometryVariables& vars,
-    const CoefficientMask& families = CoefficientMask::all_four());
-
 // "ship 'S1': A_L/(L*B) = 2.31 is outside the table's sample range 0.81..1.92 (extrapolation)".
 std::string describe_range_violation(const std::string& ship_id, const std::string& table_name,
                                      const RangeViolation& v);

@@ -25,18 +25,13 @@ BoundaryLayerResult correction_without_ship(const BoundaryLayerResult& full, std
   return out;
 }
 
-// The variables the table uses whose value lies outside the table's stored ranges.
+// The variables the table uses whose value lies outside the table's stored ranges (not those of
+// a family's smaller sample).
 std::vector<std::string> used_variables_outside(const CoefficientTable& table,
                                                 const GeometryVariables& vars) {
   std::vector<std::string> out;
-  for (const VariableRange& range : table.ranges) {
-    const auto index = variable_index(range.variable);
-    if (!index) continue;  // the regeneration writes canonical names only
-    const double v = vars[*index];
-    if (v >= range.min && v <= range.max) continue;
-    const bool used = std::any_of(table.entries.begin(), table.entries.end(),
-                                  [&](const TableEntry& e) { return e.index == index; });
-    if (used) out.push_back(range.variable);
+  for (const RangeViolation& v : range_violations(table, vars, {false, false, false, false})) {
+    if (v.used_by_table) out.push_back(v.variable);
   }
   return out;
 }

@@ -81,4 +81,46 @@ void validate_table(const CoefficientTable& table, const std::string& source) {
   }
 }
 
+std::vector<RangeViolation> range_violations(const CoefficientTable& table,
+                                             const GeometryVariables& vars,
+                                             const std::array<bool, 4>& families) {
+  std::vector<RangeViolation> out;
+  // Outside `ranges`, those of `family` ("" = all entries); a variable already outside the
+  // table's ranges is not named again for a family.
+  auto check = [&](const std::vector<VariableRange>& ranges, const std::string& family) {
+    for (const VariableRange& range : ranges) {
+      const auto index = variable_index(range.variable);
+      if (!index) {
+        throw InputError(fmt::format("table '{}': the sample range names the unknown variable '{}'",
+                                     table.name, range.variable));
+      }
+      const double value = vars[*index];
+      if (value >= range.min && value <= range.max) continue;
+      if (!family.empty() && std::any_of(out.begin(), out.end(), [&](const RangeViolation& v) {
+            return v.family.empty() && v.variable == range.variable;
+          })) {
+        continue;
+      }
+      const bool used =
+          std::any_of(table.entries.begin(), table.entries.end(), [&](const TableEntry& e) {
+            return e.index == index &&
+                   (family.empty() || column_name(e.series.coefficient) == family);
+          });
+      if (!family.empty() && !used) continue;  // only what that family's series depend on
+      out.push_back(RangeViolation{range.variable, value, range.min, range.max, used, family});
+    }
+  };
+  check(table.ranges, "");
+  for (const auto& [family, ranges] : table.family_ranges) {
+    const bool present = std::any_of(
+        table.entries.begin(), table.entries.end(),
+        [&](const TableEntry& e) { return column_name(e.series.coefficient) == family; });
+    const bool wanted = std::any_of(
+        kAllCoefficients.begin(), kAllCoefficients.end(),
+        [&](Coefficient c) { return families[index_of(c)] && column_name(c) == family; });
+    if (present && wanted) check(ranges, family);
+  }
+  return out;
+}
+
 }  // namespace windcoef

@@ -12,6 +12,7 @@
 // and each variable's range over the sample (the estimator warns outside it).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <map>
 #include <optional>
@@ -75,5 +76,24 @@ SeriesCoefficients evaluate_series(const CoefficientTable& table, const Geometry
 // Checks the table's structure: known series labels, known variable names, unique term index
 // and unique variable per series coefficient, finite values. InputError naming the entry.
 void validate_table(const CoefficientTable& table, const std::string& source);
+
+// One variable of a ship outside the table's sample range.
+struct RangeViolation {
+  std::string variable;
+  double value = 0.0;
+  double min = 0.0;
+  double max = 0.0;
+  bool used_by_table = true;  // whether any table entry (of the family, if any) uses the variable
+  std::string family;         // "" for the table's ranges, else e.g. "CK" (its family's ranges)
+};
+
+// The variables of `vars` outside the table's stored ranges (empty when the table has none),
+// then those inside them but outside a family's own ranges (CoefficientTable::family_ranges, of a
+// family the table has and `families` holds, indexed by Coefficient) that the family's series use,
+// with `family` set. InputError for a range that names an unknown variable.
+std::vector<RangeViolation> range_violations(const CoefficientTable& table,
+                                             const GeometryVariables& vars,
+                                             const std::array<bool, 4>& families = {true, true,
+                                                                                    true, true});
 
 }  // namespace windcoef
