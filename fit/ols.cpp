@@ -27,8 +27,7 @@ std::string join_names(const std::vector<std::string>& names) {
 struct OlsDesign::Impl {
   using Permutation = Eigen::ColPivHouseholderQR<LMatrix>::PermutationType;
 
-  Eigen::MatrixXd x;  // the design as given
-  LMatrix xl;         // the same in long double (exact)
+  LMatrix xl;  // the design as given, in long double (exact)
   std::vector<std::string> names;
   OlsOptions options;
   LVector scale;            // column norms: A = X S^-1 has unit columns
@@ -176,7 +175,6 @@ OlsDesign::OlsDesign(const Eigen::MatrixXd& x, std::vector<std::string> names,
   Impl& m = *impl_;
   assert(static_cast<Eigen::Index>(names.size()) == x.cols());
   assert(x.allFinite());
-  m.x = x;
   m.names = std::move(names);
   m.options = options;
   const Eigen::Index n = x.rows();
@@ -272,8 +270,8 @@ OlsDesign::~OlsDesign() = default;
 OlsDesign::OlsDesign(OlsDesign&&) noexcept = default;
 OlsDesign& OlsDesign::operator=(OlsDesign&&) noexcept = default;
 
-int OlsDesign::rows() const { return static_cast<int>(impl_->x.rows()); }
-int OlsDesign::cols() const { return static_cast<int>(impl_->x.cols()); }
+int OlsDesign::rows() const { return static_cast<int>(impl_->xl.rows()); }
+int OlsDesign::cols() const { return static_cast<int>(impl_->xl.cols()); }
 const std::vector<std::string>& OlsDesign::names() const { return impl_->names; }
 bool OlsDesign::has_constant() const { return impl_->has_constant; }
 std::optional<double> OlsDesign::condition_number() const { return impl_->condition; }
@@ -286,10 +284,10 @@ OlsDesign::Solution OlsDesign::solve(const Eigen::VectorXd& y) const {
 
 OlsDesign::Solutions OlsDesign::solve_all(const Eigen::MatrixXd& y) const {
   const Impl& m = *impl_;
-  assert(y.rows() == m.x.rows());
-  Impl::Work w(m.x.rows(), m.x.cols());
+  assert(y.rows() == m.xl.rows());
+  Impl::Work w(m.xl.rows(), m.xl.cols());
   Solutions out;
-  out.coefficients.resize(m.x.cols(), y.cols());
+  out.coefficients.resize(m.xl.cols(), y.cols());
   out.rss.resize(y.cols());
   for (Eigen::Index k = 0; k < y.cols(); ++k) {
     w.y = y.col(k).cast<long double>();
@@ -302,9 +300,9 @@ OlsDesign::Solutions OlsDesign::solve_all(const Eigen::MatrixXd& y) const {
 
 OlsResult OlsDesign::fit(const Eigen::VectorXd& y) const {
   const Impl& m = *impl_;
-  assert(y.size() == m.x.rows() && y.allFinite());
-  const Eigen::Index n = m.x.rows();
-  const Eigen::Index p = m.x.cols();
+  assert(y.size() == m.xl.rows() && y.allFinite());
+  const Eigen::Index n = m.xl.rows();
+  const Eigen::Index p = m.xl.cols();
 
   Impl::Work w(n, p);
   w.y = y.cast<long double>();
