@@ -44,7 +44,6 @@ CurveFeatures curve_features(const GeneratedShip& ship, const std::vector<double
       f.cy_min = cy[j];
       f.cn_min = f.cn_max = cn[j];
       f.ck_max = ck[j];
-      f.ck_max_psi = psi[j];
       first = false;
     }
     f.cx_following = cx[j];
@@ -55,10 +54,7 @@ CurveFeatures curve_features(const GeneratedShip& ship, const std::vector<double
     f.cy_min = std::min(f.cy_min, cy[j]);
     f.cn_min = std::min(f.cn_min, cn[j]);
     f.cn_max = std::max(f.cn_max, cn[j]);
-    if (ck[j] > f.ck_max) {
-      f.ck_max = ck[j];
-      f.ck_max_psi = psi[j];
-    }
+    f.ck_max = std::max(f.ck_max, ck[j]);
   }
   if (!(f.cx_head < 0.0)) f.problems.push_back(fmt::format("C_X(head) {:.3f} >= 0", f.cx_head));
   if (!(f.cx_following > 0.0)) {

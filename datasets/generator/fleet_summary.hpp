@@ -38,7 +38,6 @@ struct CurveFeatures {
   double cn_min = 0.0;
   double cn_max = 0.0;
   double ck_max = 0.0;
-  double ck_max_psi = 0.0;
   std::vector<std::string> problems;  // the plausibility rules it breaks; empty when plausible
 };
 
