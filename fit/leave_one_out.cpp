@@ -43,21 +43,8 @@ std::string_view loo_term_selection_name(LooTermSelection s) {
 }
 
 Dataset dataset_without_ship(const Dataset& dataset, std::size_t ship) {
-  Dataset out;
-  out.directory = dataset.directory;
-  out.name = dataset.name;
-  out.profiles = dataset.profiles;
-  out.coefficients_path = dataset.coefficients_path;
-  out.notes = dataset.notes;
-  const ShipTable& in = dataset.ships;
-  out.ships.path = in.path;
-  out.ships.geometry_column = in.geometry_column;
-  out.ships.header = in.header;
-  out.ships.header_line = in.header_line;
-  out.ships.ships.reserve(in.ships.size() - 1);
-  for (std::size_t s = 0; s < in.ships.size(); ++s) {
-    if (s != ship) out.ships.ships.push_back(in.ships[s]);
-  }
+  Dataset out = dataset;
+  out.ships.ships.erase(out.ships.ships.begin() + static_cast<std::ptrdiff_t>(ship));
   return out;
 }
 
