@@ -32,7 +32,7 @@ std::vector<HeelShip> load_heel_ships(const std::string& path) {
     for (std::size_t i = 0; i < table.header.size(); ++i) {
       if (table.header[i] == name) return i;
     }
-    throw InputError(SourceLocation{path, 1, 0, name},
+    throw InputError(SourceLocation{path, table.header_line, 0, name},
                      fmt::format("the heel needs the column '{}'", name));
   };
   std::vector<HeelShip> out;

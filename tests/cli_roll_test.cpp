@@ -97,6 +97,16 @@ TEST(CliHeel, BadShipsAreInputErrors) {
                                "--wind-speed", "20", "--out", "-"});
   EXPECT_EQ(m.exit_code, 1);
   EXPECT_NE(m.err.find("displacement_m3"), std::string::npos) << m.err;
+  // Behind a comment line the header is line 2, and the error says so.
+  const auto c = run_windcoef({"heel", "--ships",
+                               dir.write("c.csv",
+                                         "# ships without displacement\n"
+                                         "ship_id,type,L,B,A_T,A_L,A_OD,C,C_BR,H_BR,H_C\n"
+                                         "box,other,100,20,200,1000,100,0,0,15,5\n"),
+                               "--wind-speed", "20", "--out", "-"});
+  EXPECT_EQ(c.exit_code, 1);
+  EXPECT_NE(c.err.find("c.csv:2"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find("the heel needs the column 'displacement_m3'"), std::string::npos) << c.err;
   dir.write("gz.csv", "heel_deg,GZ_m\n0,0\n20,0.2\n10,0.1\n");
   std::string ships = kShips;
   ships.replace(ships.rfind(",\n"), 2, ",gz.csv\n");
